@@ -1,0 +1,47 @@
+//! Exact discrepancy by `brute` and `angular` on uniform random points (fixed seed), n = 16 … 4096;
+//! `angular` on one thread and on all threads. `brute` at n = 4096 takes minutes per iteration and
+//! runs only with `JAGGIES_BENCH_SLOW=1`.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use jaggies::discrepancy::{angular, brute};
+use jaggies::{Point, SampleSet};
+use std::time::Duration;
+
+fn random_set(n: usize, seed: u64) -> SampleSet {
+    let mut s = seed;
+    let mut next = move || {
+        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = s;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    SampleSet::new((0..n).map(|_| Point::new(next(), next())).collect()).unwrap()
+}
+
+fn bench(c: &mut Criterion) {
+    let slow = std::env::var_os("JAGGIES_BENCH_SLOW").is_some();
+    let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let all_threads = rayon::ThreadPoolBuilder::new().build().unwrap();
+    let mut group = c.benchmark_group("discrepancy");
+    for n in [16usize, 64, 256, 1024, 4096] {
+        let set = random_set(n, 0x6a61_6767 + n as u64);
+        if n >= 1024 {
+            group.sample_size(10).measurement_time(Duration::from_secs(if n >= 4096 { 20 } else { 10 }));
+        }
+        // `install` once around the whole measurement: the pool hand-off is not part of the work.
+        group.bench_with_input(BenchmarkId::new("angular-1-thread", n), &set, |b, s| {
+            one_thread.install(|| b.iter(|| angular::discrepancy(s)))
+        });
+        group.bench_with_input(BenchmarkId::new("angular-all-threads", n), &set, |b, s| {
+            all_threads.install(|| b.iter(|| angular::discrepancy(s)))
+        });
+        if n <= 1024 || slow {
+            group.bench_with_input(BenchmarkId::new("brute", n), &set, |b, s| b.iter(|| brute::discrepancy(s)));
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

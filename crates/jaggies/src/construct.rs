@@ -1,0 +1,186 @@
+//! Floating-point constructions: quantities that are *measured*, never used to decide.
+//!
+//! The area of the part of the pixel on one side of a line is computed by clipping the unit square:
+//! which corners are on which side is decided exactly by [`orient2d`]; only the crossing points on
+//! the edges whose corners are strictly on opposite sides, and the shoelace sum, are floating point.
+//! The result is within a few units of `2^-53` of the exact area.
+
+use crate::predicates::{orient2d, Point, Sign};
+
+/// The corners of the pixel, counter-clockwise from the origin.
+pub const PIXEL_CORNERS: [Point; 4] =
+    [Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(1.0, 1.0), Point::new(0.0, 1.0)];
+
+/// Where the line through `a` and `b` crosses pixel edge `edge` (0 bottom, 1 right, 2 top, 3 left).
+/// Only called when the edge's corners are strictly on opposite sides of the line, so the line is
+/// not parallel to the edge and the denominator is exactly non-zero.
+#[inline]
+fn edge_crossing(a: Point, b: Point, edge: usize) -> Point {
+    match edge {
+        0 | 2 => {
+            let y = if edge == 0 { 0.0 } else { 1.0 };
+            let x = a.x + (y - a.y) * ((b.x - a.x) / (b.y - a.y));
+            Point::new(x.clamp(0.0, 1.0), y)
+        }
+        _ => {
+            let x = if edge == 1 { 1.0 } else { 0.0 };
+            let y = a.y + (x - a.x) * ((b.y - a.y) / (b.x - a.x));
+            Point::new(x, y.clamp(0.0, 1.0))
+        }
+    }
+}
+
+/// The polygon `{z ∈ [0,1]² : orient2d(a, b, z) ≥ 0}` (the closed part of the pixel to the left of
+/// the directed line `a → b`), counter-clockwise; at most 6 vertices.
+#[inline]
+pub fn clip_pixel_left_of(a: Point, b: Point) -> (usize, [Point; 6]) {
+    // Spelled out rather than `PIXEL_CORNERS.map(..)`: the closure form is not inlined, and this
+    // is the inner loop of every algorithm.
+    let side = [
+        orient2d(a, b, PIXEL_CORNERS[0]),
+        orient2d(a, b, PIXEL_CORNERS[1]),
+        orient2d(a, b, PIXEL_CORNERS[2]),
+        orient2d(a, b, PIXEL_CORNERS[3]),
+    ];
+    let mut polygon = [Point::default(); 6];
+    let mut len = 0;
+    for i in 0..4 {
+        let j = (i + 1) % 4;
+        if side[i] != Sign::Negative {
+            polygon[len] = PIXEL_CORNERS[i];
+            len += 1;
+        }
+        let crosses = matches!(
+            (side[i], side[j]),
+            (Sign::Positive, Sign::Negative) | (Sign::Negative, Sign::Positive)
+        );
+        if crosses {
+            polygon[len] = edge_crossing(a, b, i);
+            len += 1;
+        }
+    }
+    (len, polygon)
+}
+
+/// The area of the part of the pixel to the left of the directed line `a → b` (open or closed: the
+/// same number). `a ≠ b`.
+#[inline]
+pub fn area_left_of(a: Point, b: Point) -> f64 {
+    let (len, polygon) = clip_pixel_left_of(a, b);
+    polygon_area(&polygon[..len])
+}
+
+/// A side of the pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Edge {
+    Bottom,
+    Right,
+    Top,
+    Left,
+}
+
+/// The area of the pixel to the left of the directed line through `c` with direction `u`, when the
+/// caller has decided (exactly) which edges the forward ray `c + t·u, t > 0` and the backward ray
+/// leave the pixel by. `c` lies strictly inside the pixel and `u.0 ≥ 0`, `u ≠ 0`, so the forward exit
+/// is on the bottom, right or top edge and the backward one on the top, left or bottom edge. When
+/// the line passes through a corner either adjacent edge may be named: both give that corner.
+///
+/// With the exits known, the left side is one of seven trapezoids or triangles (or their
+/// complements), each a two-term formula in the crossing coordinates: cheaper and no less accurate
+/// than clipping, which is what makes the rotational sweep cheap.
+#[inline]
+pub fn area_left_of_chord(c: Point, u: (f64, f64), forward: Edge, backward: Edge) -> f64 {
+    let (ux, uy) = u;
+    // Where the line crosses the vertical x = x0 and the horizontal y = y0, clamped into the edge.
+    let y_at = |x0: f64| (c.y + (x0 - c.x) * (uy / ux)).clamp(0.0, 1.0);
+    let x_at = |y0: f64| (c.x + (y0 - c.y) * (ux / uy)).clamp(0.0, 1.0);
+    match (forward, backward) {
+        // Left side: the part of the pixel above the line (or left of it, for a steep line).
+        (Edge::Right, Edge::Left) => ((1.0 - y_at(1.0)) + (1.0 - y_at(0.0))) / 2.0,
+        (Edge::Right, Edge::Bottom) => 1.0 - (1.0 - x_at(0.0)) * y_at(1.0) / 2.0,
+        (Edge::Right, Edge::Top) => (1.0 - x_at(1.0)) * (1.0 - y_at(1.0)) / 2.0,
+        (Edge::Top, Edge::Left) => x_at(1.0) * (1.0 - y_at(0.0)) / 2.0,
+        (Edge::Top, Edge::Bottom) => (x_at(1.0) + x_at(0.0)) / 2.0,
+        (Edge::Bottom, Edge::Left) => 1.0 - x_at(0.0) * y_at(0.0) / 2.0,
+        (Edge::Bottom, Edge::Top) => ((1.0 - x_at(0.0)) + (1.0 - x_at(1.0))) / 2.0,
+        // A line through an interior point leaves by two different edges, and the forward ray of a
+        // rightward direction cannot leave by the left edge.
+        _ => unreachable!("impossible exits {forward:?}, {backward:?}"),
+    }
+}
+
+/// The signed area of a simple polygon (positive when counter-clockwise), by the shoelace formula.
+pub fn polygon_area(polygon: &[Point]) -> f64 {
+    if polygon.len() < 3 {
+        return 0.0;
+    }
+    let mut twice = 0.0;
+    for i in 0..polygon.len() {
+        let p = polygon[i];
+        let q = polygon[(i + 1) % polygon.len()];
+        twice += p.x * q.y - q.x * p.y;
+    }
+    twice / 2.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chord_areas_match_the_clipping() {
+        // Every (forward, backward) edge pair, against the general clipping construction.
+        let c = Point::new(0.3, 0.6);
+        let mut checked = 0;
+        for k in 0..3600 {
+            let angle = -std::f64::consts::FRAC_PI_2 + (k as f64 + 0.5) * std::f64::consts::PI / 3600.0;
+            let u = (angle.cos(), angle.sin());
+            let b = Point::new(c.x + u.0, c.y + u.1);
+            let forward = [Edge::Bottom, Edge::Right, Edge::Top]
+                .into_iter()
+                .find(|&e| {
+                    let t = match e {
+                        Edge::Bottom => -c.y / u.1,
+                        Edge::Top => (1.0 - c.y) / u.1,
+                        _ => (1.0 - c.x) / u.0,
+                    };
+                    let p = Point::new(c.x + t * u.0, c.y + t * u.1);
+                    t > 0.0 && (-1e-12..=1.0 + 1e-12).contains(&p.x) && (-1e-12..=1.0 + 1e-12).contains(&p.y)
+                })
+                .unwrap();
+            let backward = [Edge::Top, Edge::Left, Edge::Bottom]
+                .into_iter()
+                .find(|&e| {
+                    let t = match e {
+                        Edge::Bottom => -c.y / u.1,
+                        Edge::Top => (1.0 - c.y) / u.1,
+                        _ => -c.x / u.0,
+                    };
+                    let p = Point::new(c.x + t * u.0, c.y + t * u.1);
+                    t < 0.0 && (-1e-12..=1.0 + 1e-12).contains(&p.x) && (-1e-12..=1.0 + 1e-12).contains(&p.y)
+                })
+                .unwrap();
+            let a = area_left_of_chord(c, u, forward, backward);
+            assert!((a - area_left_of(c, b)).abs() < 1e-14, "angle {angle}: {a} vs {}", area_left_of(c, b));
+            checked += 1;
+        }
+        assert_eq!(checked, 3600);
+    }
+
+    #[test]
+    fn areas_of_simple_cuts() {
+        let p = Point::new;
+        // Horizontal line y = 0.25, directed right: the left side is above.
+        assert_eq!(area_left_of(p(0.0, 0.25), p(1.0, 0.25)), 0.75);
+        assert_eq!(area_left_of(p(1.0, 0.25), p(0.0, 0.25)), 0.25);
+        // The diagonal.
+        assert_eq!(area_left_of(p(0.0, 0.0), p(1.0, 1.0)), 0.5);
+        // Along the left edge, directed up: the left side is outside the pixel.
+        assert_eq!(area_left_of(p(0.0, 0.0), p(0.0, 1.0)), 0.0);
+        assert_eq!(area_left_of(p(0.0, 1.0), p(0.0, 0.0)), 1.0);
+        // Corner cut x + y = 0.5 directed from (0.5,0) to (0,0.5): the left side holds the corner.
+        assert!((area_left_of(p(0.5, 0.0), p(0.0, 0.5)) - 0.125).abs() < 1e-16);
+        // A line missing the pixel.
+        assert_eq!(area_left_of(p(2.0, 0.0), p(2.0, 1.0)), 1.0);
+    }
+}

@@ -1,0 +1,528 @@
+//! Rotating a line about every point: `O(m² log m)` time, `O(m)` memory per thread.
+//!
+//! # Design note
+//!
+//! *What.* The same candidate lines as [`super::brute`], with their counts obtained by a rotational
+//! sweep instead of by recounting.
+//!
+//! *How.* Fix a distinct point `c`, the *centre*. Every other distinct point `q` defines the line
+//! `c–q`; fold its direction into `(−π/2, π/2]` (multiply `q − c` by −1 when `q` is lexicographically
+//! before `c`) and sort the points by folded direction. Points collinear with `c` are equal in this
+//! order and form a *group*. Rotate a directed line about `c` from direction `−π/2` (pointing down)
+//! counter-clockwise to `π/2`:
+//! - at the start, the points strictly to its left are exactly those lexicographically after `c`;
+//! - reaching a group, its points lexicographically after `c` leave the left side and lie on the
+//!   line, together with `c`; passing it, those lexicographically before `c` join the left side.
+//!
+//! So each group's line is evaluated with `left` and `on` known in `O(1)`. A line through `k ≥ 2`
+//! distinct points is reached from each of them; it is evaluated only from the lexicographically
+//! smallest (the one whose group has no point before it), so once. The single-point candidates of
+//! `c` ([`boundary_partners`]) are sorted along as entries of weight zero: one that falls in a group
+//! of sample points is that group's line, already evaluated; one alone takes the current count.
+//!
+//! *Exact order, cheaply.* Entries sort by a fixed-point pseudo-angle ([`pencil_key`]) packed with
+//! the point's index into one `u64`, by a counting sort on the top bits. By the error bound proved
+//! at [`pencil_key`], two keys at least two units apart are in the exact order
+//! ([`cmp_pencil_keys`]); so the order can be wrong only inside *uncertain runs* of entries whose
+//! consecutive keys are closer than that, and everything across runs is certified. Each uncertain
+//! run (rare for generic points; the collinear groups of lattices) is sorted with the exact
+//! comparator [`cmp_pencil_direction`] (an insertion sort, or a merge sort past a budget, so the worst
+//! case stays `O(m log m)`), and the sweep decides adjacent pairs by the keys where they are two units
+//! apart and exactly otherwise. No decision depends on an unchecked float.
+//!
+//! *Areas.* For a centre strictly inside the pixel, the directions to the four corners are events
+//! of the same sweep ([`CornerEvents`]): between events the rotating line leaves the pixel through
+//! fixed edges, decided exactly, so each area is a two-term formula ([`area_left_of_chord`]).
+//!
+//! *Pruning.* Rotating about an interior centre, the area is 1-Lipschitz in the angle, and the angle
+//! is within a factor 2 of the pseudo-angle; so the key difference to the last line whose area was
+//! constructed bounds the area of the next ([`area_reach`]). When no area in that interval lets the
+//! line strictly beat the best so far ([`Best::cannot_improve`]), its area is not constructed.
+//! Skipped lines could not have replaced the best (ties keep the earlier one), so the result, witness
+//! included, is the same as without pruning; only fewer areas are built.
+//!
+//! *Parallelism.* The per-point sweeps are independent; with enough points they run on the current
+//! rayon pool, each split of the range of centres keeping one running best. The result is the first
+//! strict maximum in a fixed order (centres in lexicographic order, lines in sweep order), which is
+//! what any splitting merged left to right gives, so it does not depend on the number of threads.
+
+use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
+use crate::construct::{area_left_of_chord, Edge};
+use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, is_after, pencil_half, pencil_key, Point, Sign};
+use crate::sample_set::{Distinct, SampleSet};
+use rayon::prelude::*;
+use std::cmp::Ordering;
+
+/// Below this many distinct points the sweeps run on the calling thread: spawning costs more than
+/// it saves.
+const PARALLEL_MIN_POINTS: usize = 96;
+
+/// Bit of an entry set when the point is lexicographically after the centre.
+const AFTER_CENTRE: u64 = 1 << 31;
+/// Bit of an entry set, once the order is exact, when the next entry is certainly in a later
+/// direction (a group ends here).
+const GROUP_ENDS: u64 = 1 << 30;
+/// The low bits: the point's index.
+const INDEX: u64 = GROUP_ENDS - 1;
+
+/// Per-thread buffers, reused across centres.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    /// The other points and the centre's partners, as `key << 32 | after-centre bit << 31 |
+    /// group-ends bit << 30 | index` (indices `m..` are partners): sorting these `u64`s sorts by key.
+    order: Vec<u64>,
+    /// Buffers of the counting sort.
+    unsorted: Vec<u64>,
+    bucket_counts: Vec<u32>,
+    /// The lines a sweep evaluates, collected before any is evaluated (see [`sweep`]).
+    candidates: Vec<Candidate>,
+}
+
+/// A line through the centre to evaluate: the entry of one point on it (the representative: a
+/// sample point, or a partner when no sample point is on the line), and its counts.
+#[derive(Clone, Copy, Debug, Default)]
+struct Candidate {
+    entry: u64,
+    left: u32,
+    on: u32,
+}
+
+/// The exact half-plane discrepancy, by rotational sweeps.
+pub fn discrepancy(set: &SampleSet) -> Discrepancy {
+    let d = distinct(set);
+    let fractions = fractions(d.n);
+    if d.len() < PARALLEL_MIN_POINTS {
+        return discrepancy_of_distinct(&d, &fractions, &mut Scratch::default());
+    }
+    let weights = weights_with_partners(&d);
+    // Each rayon split sweeps a contiguous range of centres with one running best (which makes the
+    // pruning stronger); splits merge in order, ties to the left. The first strict maximum in centre
+    // order is what a sequential scan finds too, so the result does not depend on the splitting.
+    (0..d.len())
+        .into_par_iter()
+        .fold(
+            || (Scratch::default(), Best::new(&fractions)),
+            |(mut scratch, mut best), i| {
+                sweep(&d, &weights, i, &mut scratch, &mut best);
+                (scratch, best)
+            },
+        )
+        .map(|(_, best)| best)
+        .reduce(|| Best::new(&fractions), Best::merge)
+        .finish()
+}
+
+/// Sequential, with caller-provided buffers: the inner loop of searches that evaluate many small sets.
+pub(crate) fn discrepancy_of_distinct(d: &Distinct, fractions: &[f64], scratch: &mut Scratch) -> Discrepancy {
+    let mut best = Best::new(fractions);
+    let weights = weights_with_partners(d);
+    for i in 0..d.len() {
+        sweep(d, &weights, i, scratch, &mut best);
+    }
+    best.finish()
+}
+
+/// The multiplicities of the distinct points followed by six zeros, the weights of a centre's
+/// partners (entries `m..m + 6`), so that counting needs no branch on the kind of entry.
+fn weights_with_partners(d: &Distinct) -> Vec<u32> {
+    d.weights.iter().copied().chain([0; 6]).collect()
+}
+
+#[inline]
+fn index_of(entry: u64) -> usize {
+    (entry & INDEX) as usize
+}
+
+#[inline]
+fn group_ends(entry: u64) -> bool {
+    entry & GROUP_ENDS != 0
+}
+
+#[inline]
+fn key_of(entry: u64) -> u32 {
+    (entry >> 32) as u32
+}
+
+#[inline]
+fn half_of(entry: u64) -> Sign {
+    if entry & AFTER_CENTRE != 0 {
+        Sign::Positive
+    } else {
+        Sign::Negative
+    }
+}
+
+/// The points a sweep talks about: the distinct sample points, then the centre's partners.
+struct Pencil<'a> {
+    d: &'a Distinct,
+    centre: Point,
+    partners: &'a [Point],
+}
+
+impl Pencil<'_> {
+    #[inline]
+    fn point(&self, entry: u64) -> Point {
+        let j = index_of(entry);
+        if j < self.d.len() {
+            self.d.points[j]
+        } else {
+            self.partners[j - self.d.len()]
+        }
+    }
+
+    /// The exact order of two entries by the folded direction of their line to the centre.
+    #[inline]
+    fn cmp_exact(&self, a: u64, b: u64) -> Ordering {
+        cmp_pencil_direction(self.centre, self.point(a), half_of(a), self.point(b), half_of(b))
+    }
+
+    /// Sorts an uncertain run exactly: insertion sort (one comparison per entry plus one per
+    /// inversion), or a merge sort when inversions are many.
+    fn sort_exactly(&self, run: &mut [u64]) {
+        let budget = 4 * run.len() + 32;
+        let mut repairs = 0;
+        for k in 1..run.len() {
+            let mut j = k;
+            while j > 0 && self.cmp_exact(run[j], run[j - 1]) == Ordering::Less {
+                run.swap(j, j - 1);
+                j -= 1;
+                repairs += 1;
+            }
+            if repairs > budget {
+                run.sort_by(|&a, &b| self.cmp_exact(a, b));
+                return;
+            }
+        }
+    }
+}
+
+/// A counting sort of entries by key (then index) on the key's top bits, into about one bucket per
+/// entry, for the sweeps' `O(m)` ordering. The caller writes the entries into `unsorted`, counting
+/// them per bucket (`counts[bucket + 1]`) as it goes; [`BucketSort::finish`] scatters them into
+/// `order`, then one branch-free compare-exchange pass and one insertion pass fix the buckets holding
+/// several entries. When many keys share a bucket (lattices, collinear points) the insertion pass
+/// exceeds its budget and a comparison sort takes over.
+struct BucketSort {
+    shift: u32,
+}
+
+impl BucketSort {
+    /// Below this many entries a comparison sort wins.
+    const MIN_ENTRIES: usize = 32;
+
+    fn new(entries: usize, counts: &mut Vec<u32>) -> BucketSort {
+        let bits = usize::BITS - (entries.max(2) - 1).leading_zeros(); // 2^bits ≥ entries
+        counts.clear();
+        counts.resize((1 << bits) + 1, 0);
+        BucketSort { shift: 64 - bits }
+    }
+
+    #[inline]
+    fn bucket(&self, entry: u64) -> usize {
+        (entry >> self.shift) as usize
+    }
+
+    fn finish(&self, unsorted: &[u64], counts: &mut [u32], order: &mut [u64]) {
+        let m = unsorted.len();
+        if m < BucketSort::MIN_ENTRIES {
+            order.copy_from_slice(unsorted);
+            order.sort_unstable();
+            return;
+        }
+        let mut total = 0;
+        for c in counts.iter_mut() {
+            total += *c;
+            *c = total;
+        }
+        for &e in unsorted {
+            let slot = &mut counts[self.bucket(e)];
+            order[*slot as usize] = e;
+            *slot += 1;
+        }
+        // Most buckets hold one or two entries, the two in random order: one compare-exchange pass
+        // puts those right without the mispredictions of an insertion sort.
+        for k in 1..m {
+            let (a, b) = (order[k - 1], order[k]);
+            order[k - 1] = a.min(b);
+            order[k] = a.max(b);
+        }
+        let budget = 4 * m;
+        let mut moves = 0;
+        for k in 1..m {
+            let e = order[k];
+            if order[k - 1] <= e {
+                continue;
+            }
+            let mut j = k;
+            while j > 0 && order[j - 1] > e {
+                order[j] = order[j - 1];
+                j -= 1;
+            }
+            order[j] = e;
+            moves += k - j;
+            if moves > budget {
+                order.sort_unstable();
+                return;
+            }
+        }
+    }
+}
+
+/// For consecutive entries of a key-sorted order (`key(a) ≤ key(b)`): true when the keys certify
+/// `a < b`, which for sorted keys is [`cmp_pencil_keys`]`(key(a), key(b)) == Some(Less)`.
+#[inline]
+fn certainly_before(a: u64, b: u64) -> bool {
+    debug_assert_eq!(
+        (b >> 32) >= (a >> 32) + 2,
+        cmp_pencil_keys(key_of(a), key_of(b)) == Some(Ordering::Less)
+    );
+    (b >> 32) >= (a >> 32) + 2
+}
+
+/// Makes a key-sorted order exact and marks where groups end. Consecutive entries whose keys
+/// certify their order get [`GROUP_ENDS`] on the first (one branch-free pass). Where keys are closer
+/// than that, the maximal run of such entries is sorted with the exact comparator, and then only its
+/// last entry is marked: entries of different runs are certified in order by their keys, whatever
+/// their order inside a run, and group ends inside a run are found exactly when the sweep reaches
+/// them. Runs are rare for generic points (and are the collinear groups of lattices).
+fn make_exact(pencil: &Pencil, order: &mut [u64]) {
+    let len = order.len();
+    let mut all_certain = true;
+    for k in 0..len.saturating_sub(1) {
+        let certain = certainly_before(order[k], order[k + 1]);
+        order[k] |= (certain as u64) << 30;
+        all_certain &= certain;
+    }
+    if let Some(last) = order.last_mut() {
+        *last |= GROUP_ENDS;
+    }
+    if all_certain {
+        return;
+    }
+    let mut start = 0;
+    while start < len {
+        let mut end = start + 1;
+        while !group_ends(order[end - 1]) {
+            end += 1;
+        }
+        if end - start > 1 {
+            let run = &mut order[start..end];
+            for e in run.iter_mut() {
+                *e &= !GROUP_ENDS;
+            }
+            pencil.sort_exactly(run);
+            run[run.len() - 1] |= GROUP_ENDS;
+        }
+        start = end;
+    }
+}
+
+/// How far the area left of a line through an interior centre can move while the line turns from
+/// one direction to another whose [`pencil_key`] is `key_difference` units later, including the
+/// rounding of both constructed areas.
+///
+/// `|dA/dθ| = |r₁² − r₂²| / 2 ≤ 1` (`r₁, r₂ ≤ √2` are the distances to the boundary along the line),
+/// the pseudo-angle has `dt/dθ ≥ 1/2`, and keys are `t` in units of `1/(2^31 − 1)` within one unit
+/// each way: `|ΔA| ≤ 2·(Δkey + 2)/(2^31 − 1)`. The `1e-12` covers the constructions' rounding
+/// (about `1e-15`) with room to spare.
+#[inline]
+fn area_reach(key_difference: u32) -> f64 {
+    (key_difference as f64 + 2.0) * (2.0 / 2147483647.0) + 1e-12
+}
+
+/// The directions from an interior centre to the pixel's corners, as events of the sweep: between
+/// two events, the forward and the backward ray of the rotating line leave the pixel through fixed
+/// edges, so each line's area is a fixed-shape polygon ([`area_left_of_chord`]).
+struct CornerEvents {
+    centre: Point,
+    /// Forward exits: bottom until the direction of corner (1,0), right until (1,1), then top.
+    /// Backward exits: top until the folded direction of (0,1), left until (0,0), then bottom.
+    thresholds: [[(Point, Sign, u32); 2]; 2],
+    state: [usize; 2],
+}
+
+impl CornerEvents {
+    const FORWARD: [Edge; 3] = [Edge::Bottom, Edge::Right, Edge::Top];
+    const BACKWARD: [Edge; 3] = [Edge::Top, Edge::Left, Edge::Bottom];
+
+    fn new(centre: Point) -> CornerEvents {
+        let event = |corner: Point| {
+            let half = pencil_half(centre, corner);
+            (corner, half, pencil_key(centre, corner, half))
+        };
+        CornerEvents {
+            centre,
+            thresholds: [
+                [event(Point::new(1.0, 0.0)), event(Point::new(1.0, 1.0))],
+                [event(Point::new(0.0, 1.0)), event(Point::new(0.0, 0.0))],
+            ],
+            state: [0, 0],
+        }
+    }
+
+    /// The exit edges of the line through the centre and `q` (lexicographically after it, with key
+    /// `key`). Calls come in increasing direction, so the states only advance.
+    #[inline]
+    fn exits(&mut self, q: Point, key: u32) -> (Edge, Edge) {
+        for side in 0..2 {
+            while self.state[side] < 2 {
+                let (corner, half, corner_key) = self.thresholds[side][self.state[side]];
+                let past = match cmp_pencil_keys(key, corner_key) {
+                    Some(order) => order == Ordering::Greater,
+                    None => {
+                        cmp_pencil_direction(self.centre, q, Sign::Positive, corner, half) == Ordering::Greater
+                    }
+                };
+                if !past {
+                    break;
+                }
+                self.state[side] += 1;
+            }
+        }
+        (CornerEvents::FORWARD[self.state[0]], CornerEvents::BACKWARD[self.state[1]])
+    }
+}
+
+/// Evaluates every candidate line through the `i`-th distinct point that this point is responsible
+/// for: group lines where it is lexicographically smallest, and its single-point candidates.
+fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &mut Best) {
+    let centre = d.points[i];
+    let centre_weight = d.weights[i];
+    let m = d.len();
+    assert!(m + 6 <= INDEX as usize, "at most 2^30 distinct points");
+    debug_assert_eq!(weights.len(), m + 6, "weights of the points, then zeros for partners");
+    let partners = boundary_partners(centre);
+    let pencil = Pencil { d, centre, partners: partners.as_slice() };
+    let Scratch { order, unsorted, bucket_counts, candidates } = scratch;
+
+    // Every other point and every partner, with its key and side; the points after the centre are
+    // the ones left of the starting direction. Branch-free: the side is unpredictable.
+    let entry = |j: usize, q: Point| {
+        let after = is_after(centre, q);
+        let half = if after { Sign::Positive } else { Sign::Negative };
+        (pencil_key(centre, q, half) as u64) << 32 | (after as u64) << 31 | j as u64
+    };
+    let entries = m - 1 + pencil.partners.len();
+    let buckets = BucketSort::new(entries, bucket_counts);
+    unsorted.clear();
+    unsorted.resize(entries, 0);
+    let mut left = 0u32;
+    let mut put = |slot: usize, e: u64| {
+        unsorted[slot] = e;
+        bucket_counts[buckets.bucket(e) + 1] += 1;
+    };
+    for (j, (&q, &weight)) in d.points.iter().zip(weights).enumerate().take(i) {
+        let e = entry(j, q);
+        put(j, e);
+        left += weight & after_mask(e);
+    }
+    for (j, (&q, &weight)) in d.points.iter().zip(weights).enumerate().skip(i + 1) {
+        let e = entry(j, q);
+        put(j - 1, e);
+        left += weight & after_mask(e);
+    }
+    for (k, &b) in pencil.partners.iter().enumerate() {
+        put(m - 1 + k, entry(m + k, b));
+    }
+    order.clear();
+    order.resize(entries, 0);
+    let order = &mut order[..];
+    buckets.finish(unsorted, bucket_counts, order);
+    make_exact(&pencil, order);
+
+    // Pass 1: cut the order into groups and collect the lines to evaluate. Almost every group is a
+    // single point, after or before the centre at random: that case is counted without branches.
+    candidates.clear();
+    candidates.resize(order.len(), Candidate::default());
+    let mut count = 0;
+    let mut k = 0;
+    while k < order.len() {
+        let entry = order[k];
+        // k always starts a group: a group of one entry ends where it starts.
+        if group_ends(entry) {
+            let weight = weights[index_of(entry)];
+            let mask = after_mask(entry);
+            let (after, before) = (weight & mask, weight & !mask);
+            let left_of_line = left - after;
+            candidates[count] = Candidate { entry, left: left_of_line, on: centre_weight + after };
+            // Evaluated here if the point is after the centre, or if it is a partner (weight 0).
+            count += (before == 0) as usize;
+            left = left_of_line + before;
+            k += 1;
+            continue;
+        }
+        // A group of several entries (collinear points, or partners on a sample line).
+        let (mut after, mut before) = (0u32, 0u32);
+        let mut representative = entry;
+        let mut has_sample = false;
+        let mut e = k;
+        loop {
+            let entry = order[e];
+            let j = index_of(entry);
+            let mask = after_mask(entry);
+            after += weights[j] & mask;
+            before += weights[j] & !mask;
+            if j < m && !has_sample {
+                has_sample = true;
+                representative = entry;
+            }
+            e += 1;
+            if e == order.len()
+                || group_ends(entry)
+                || pencil.cmp_exact(entry, order[e]) == Ordering::Less
+            {
+                break;
+            }
+        }
+        let left_of_line = left - after;
+        // A sample line is evaluated from its lexicographically smallest point; a line of partners
+        // only is a single-point candidate of the centre.
+        candidates[count] = Candidate { entry: representative, left: left_of_line, on: centre_weight + after };
+        count += (before == 0 || !has_sample) as usize;
+        left = left_of_line + before;
+        k = e;
+    }
+
+    // Pass 2: evaluate.
+    // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
+    let interior = centre.x > 0.0 && centre.x < 1.0 && centre.y > 0.0 && centre.y < 1.0;
+    let mut corners = CornerEvents::new(centre);
+    // The last area constructed at this centre and its line's key, for pruning.
+    let mut last_area: Option<(f64, u32)> = None;
+
+    for c in &candidates[..count] {
+        let j = index_of(c.entry);
+        if j >= m {
+            let b = pencil.point(c.entry);
+            if half_of(c.entry) == Sign::Positive {
+                best.offer(centre, b, [Through::Sample, Through::Boundary], c.left, centre_weight);
+            } else {
+                best.offer(b, centre, [Through::Boundary, Through::Sample], c.left, centre_weight);
+            }
+            continue;
+        }
+        let q = d.points[j];
+        let kinds = [Through::Sample, Through::Sample];
+        if !interior {
+            best.offer(centre, q, kinds, c.left, c.on);
+            continue;
+        }
+        let key = key_of(c.entry);
+        let prunable = last_area.is_some_and(|(area, last_key)| {
+            let reach = area_reach(key.abs_diff(last_key));
+            best.cannot_improve(c.left, c.on, area - reach, area + reach)
+        });
+        if !prunable {
+            let (forward, backward) = corners.exits(q, key);
+            let area = area_left_of_chord(centre, (q.x - centre.x, q.y - centre.y), forward, backward);
+            best.offer_with_area(centre, q, kinds, c.left, c.on, area);
+            last_area = Some((area, key));
+        }
+    }
+}
+
+/// All ones when the entry's point is after the centre, else zero: for counting without branches.
+#[inline]
+fn after_mask(entry: u64) -> u32 {
+    0u32.wrapping_sub(((entry & AFTER_CENTRE) >> 31) as u32)
+}

@@ -1,0 +1,17 @@
+//! Jaggies: exact half-plane discrepancy of supersampling patterns, and the tools around it.
+//!
+//! The pixel is the unit square `[0,1]²`; a sample set is a non-empty multiset of points in it
+//! ([`SampleSet`]). [`discrepancy::discrepancy`] computes the half-plane discrepancy exactly, with a
+//! witness half-plane. Every combinatorial decision goes through [`predicates`]; floating point is
+//! used only for measured quantities in [`construct`].
+#![forbid(unsafe_code)]
+
+pub mod construct;
+pub mod discrepancy;
+pub mod predicates;
+pub mod sample_set;
+pub mod text;
+
+pub use discrepancy::{Algorithm, Discrepancy, Side, Through, Witness};
+pub use predicates::{Point, Sign};
+pub use sample_set::{SampleSet, SampleSetError};

@@ -1,0 +1,301 @@
+//! Shared test support: the public vectors, exact rational arithmetic (an independent oracle for the
+//! library's floating-point filters and constructions), and a small deterministic generator of
+//! degenerate sample sets.
+#![allow(dead_code)]
+
+use jaggies::discrepancy::{check, Discrepancy, Side};
+use jaggies::{Point, SampleSet};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::cmp::Ordering;
+
+pub type Q = BigRational;
+
+pub fn q(x: f64) -> Q {
+    Q::from_float(x).expect("finite")
+}
+
+pub fn qi(n: i64, d: i64) -> Q {
+    Q::new(BigInt::from(n), BigInt::from(d))
+}
+
+/// Exact orientation in rationals: sign of (b − a) × (c − a).
+pub fn orient_exact(a: (&Q, &Q), b: (&Q, &Q), c: (&Q, &Q)) -> Ordering {
+    let det = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+    det.cmp(&Q::zero())
+}
+
+pub fn qp(p: Point) -> (Q, Q) {
+    (q(p.x), q(p.y))
+}
+
+/// Exact area of the closed part of the unit square left of the directed line a → b.
+pub fn area_left_exact(a: Point, b: Point) -> Q {
+    let (ax, ay) = qp(a);
+    let (bx, by) = qp(b);
+    let corners = [(qi(0, 1), qi(0, 1)), (qi(1, 1), qi(0, 1)), (qi(1, 1), qi(1, 1)), (qi(0, 1), qi(1, 1))];
+    let side: Vec<Ordering> = corners.iter().map(|c| orient_exact((&ax, &ay), (&bx, &by), (&c.0, &c.1))).collect();
+    let mut poly: Vec<(Q, Q)> = Vec::new();
+    for i in 0..4 {
+        let j = (i + 1) % 4;
+        if side[i] != Ordering::Less {
+            poly.push(corners[i].clone());
+        }
+        if (side[i] == Ordering::Greater && side[j] == Ordering::Less)
+            || (side[i] == Ordering::Less && side[j] == Ordering::Greater)
+        {
+            // Intersection of segment c_i c_j with the line: parametrise c_i + t (c_j − c_i).
+            let (cx, cy) = &corners[i];
+            let (dx, dy) = (&corners[j].0 - cx, &corners[j].1 - cy);
+            // (b − a) × (c + t d − a) = 0  =>  t = − (b−a)×(c−a) / (b−a)×d
+            let ex = &bx - &ax;
+            let ey = &by - &ay;
+            let num = &ex * (cy - &ay) - &ey * (cx - &ax);
+            let den = &ex * &dy - &ey * &dx;
+            let t = -(num / den);
+            poly.push((cx + &t * &dx, cy + &t * &dy));
+        }
+    }
+    let mut twice = Q::zero();
+    for i in 0..poly.len() {
+        let (p, r) = (&poly[i], &poly[(i + 1) % poly.len()]);
+        twice += &p.0 * &r.1 - &r.0 * &p.1;
+    }
+    twice / qi(2, 1)
+}
+
+/// The exact value |count/n − area| of a reported witness, recounting the points from scratch.
+pub fn witness_value_exact(set: &SampleSet, d: &Discrepancy) -> Q {
+    let w = &d.witness;
+    let count = check::recount(w, set.points());
+    assert_eq!(count, w.count, "reported count differs from the recount for {w:?}");
+    let (a, b) = (w.through[0], w.through[1]);
+    let area = match w.side {
+        Side::Left => area_left_exact(a, b),
+        Side::Right => area_left_exact(b, a),
+    };
+    let value = qi(count as i64, set.len() as i64) - area;
+    value.abs()
+}
+
+/// Checks a reported discrepancy against its own witness: the recounted, exactly recomputed value of
+/// the witness half-plane must be the reported value (up to the rounding of the area).
+pub fn assert_witness_attains(set: &SampleSet, d: &Discrepancy, context: &str) {
+    let exact = witness_value_exact(set, d).to_f64().unwrap();
+    assert!(
+        (exact - d.value).abs() <= 1e-14,
+        "{context}: witness recomputes to {exact}, reported {}: {:?}",
+        d.value,
+        d.witness
+    );
+    let area = match d.witness.side {
+        Side::Left => area_left_exact(d.witness.through[0], d.witness.through[1]),
+        Side::Right => area_left_exact(d.witness.through[1], d.witness.through[0]),
+    };
+    assert!((area.to_f64().unwrap() - d.witness.area).abs() <= 1e-15, "{context}: area off");
+}
+
+pub fn parse_rational(s: &str) -> Q {
+    let (n, d) = s.split_once('/').expect("n/d");
+    Q::new(n.parse::<BigInt>().unwrap(), d.parse::<BigInt>().unwrap())
+}
+
+pub struct Vector {
+    pub name: String,
+    pub points: Vec<Point>,
+    pub discrepancy: f64,
+    pub exact: Q,
+}
+
+pub fn public_vectors() -> Vec<Vector> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/halfplane-public.json");
+    let text = std::fs::read_to_string(path).expect("tests/data/halfplane-public.json is in the repository");
+    let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
+    json["cases"]
+        .as_array()
+        .expect("cases")
+        .iter()
+        .map(|c| Vector {
+            name: c["name"].as_str().unwrap().to_string(),
+            points: c["points"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| Point::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+                .collect(),
+            discrepancy: c["discrepancy"].as_f64().unwrap(),
+            exact: parse_rational(c["exact"].as_str().unwrap()),
+        })
+        .collect()
+}
+
+/// SplitMix64: a tiny fixed-seed generator, independent of the library's own.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next_u64() % n
+    }
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+}
+
+/// The kinds of degenerate sets the property tests draw from.
+#[derive(Clone, Copy, Debug)]
+pub enum Family {
+    /// Points of a rational lattice `i/q` (denominator 2..=12): grids, collinear triples galore.
+    Lattice,
+    /// Lattice points, each repeated a random number of times.
+    Duplicates,
+    /// Points on the pixel's edges and corners, with a few inside.
+    Boundary,
+    /// A column at x = 1/2 (and a row at y = 1/2), plus random points.
+    HalfColumn,
+    /// Uniform random doubles.
+    Random,
+    /// All of the above at once.
+    Mixed,
+}
+
+pub const FAMILIES: [Family; 6] =
+    [Family::Lattice, Family::Duplicates, Family::Boundary, Family::HalfColumn, Family::Random, Family::Mixed];
+
+fn lattice_point(rng: &mut Rng, denominator: u64) -> Point {
+    let d = denominator as f64;
+    Point::new(rng.below(denominator + 1) as f64 / d, rng.below(denominator + 1) as f64 / d)
+}
+
+fn boundary_point(rng: &mut Rng) -> Point {
+    let t = if rng.chance(0.5) { rng.below(9) as f64 / 8.0 } else { rng.unit() };
+    match rng.below(6) {
+        0 => Point::new(0.0, t),
+        1 => Point::new(1.0, t),
+        2 => Point::new(t, 0.0),
+        3 => Point::new(t, 1.0),
+        _ => Point::new(rng.below(2) as f64, rng.below(2) as f64),
+    }
+}
+
+/// A generated sample set with `n` points (`n ≥ 1`).
+pub fn generate(rng: &mut Rng, family: Family, n: usize) -> Vec<Point> {
+    let denominator = 2 + rng.below(11);
+    let mut points = Vec::with_capacity(n);
+    while points.len() < n {
+        let p = match family {
+            Family::Lattice => lattice_point(rng, denominator),
+            Family::Duplicates => {
+                let p = lattice_point(rng, denominator);
+                let copies = 1 + rng.below(4) as usize;
+                for _ in 1..copies.min(n - points.len()) {
+                    points.push(p);
+                }
+                p
+            }
+            Family::Boundary => {
+                if rng.chance(0.75) {
+                    boundary_point(rng)
+                } else {
+                    lattice_point(rng, denominator)
+                }
+            }
+            Family::HalfColumn => match rng.below(3) {
+                0 => Point::new(0.5, lattice_point(rng, denominator).y),
+                1 => Point::new(lattice_point(rng, denominator).x, 0.5),
+                _ => Point::new(rng.unit(), rng.unit()),
+            },
+            Family::Random => Point::new(rng.unit(), rng.unit()),
+            Family::Mixed => {
+                let f = [Family::Lattice, Family::Duplicates, Family::Boundary, Family::HalfColumn, Family::Random]
+                    [rng.below(5) as usize];
+                let more = generate(rng, f, 1);
+                more[0]
+            }
+        };
+        points.push(p);
+    }
+    points.truncate(n);
+    points
+}
+
+/// Removes points one at a time while `fails` still holds: a smaller counterexample to report.
+pub fn shrink(points: Vec<Point>, fails: impl Fn(&[Point]) -> bool) -> Vec<Point> {
+    let mut current = points;
+    loop {
+        let mut smaller = None;
+        for i in 0..current.len() {
+            if current.len() == 1 {
+                break;
+            }
+            let mut candidate = current.clone();
+            candidate.remove(i);
+            if fails(&candidate) {
+                smaller = Some(candidate);
+                break;
+            }
+        }
+        match smaller {
+            Some(s) => current = s,
+            None => return current,
+        }
+    }
+}
+
+pub fn set(points: &[Point]) -> SampleSet {
+    SampleSet::new(points.to_vec()).expect("generated sets are valid")
+}
+
+/// The exact rational discrepancy over the candidate set of the shared note, for small sets:
+/// counting and areas in rationals, no floating point at all.
+pub fn exact_discrepancy(points: &[Point]) -> Q {
+    let n = points.len() as i64;
+    let qs: Vec<(Q, Q)> = points.iter().map(|&p| qp(p)).collect();
+    let mut lines: Vec<(Point, Point)> = Vec::new();
+    for i in 0..points.len() {
+        for j in 0..points.len() {
+            if points[i] != points[j] {
+                lines.push((points[i], points[j]));
+            }
+        }
+        for &b in jaggies::discrepancy::boundary_partners(points[i]).as_slice() {
+            lines.push((points[i], b));
+        }
+    }
+    let mut best = Q::zero();
+    for (a, b) in lines {
+        let (ax, ay) = qp(a);
+        let (bx, by) = qp(b);
+        let (mut left, mut on) = (0i64, 0i64);
+        for p in &qs {
+            match orient_exact((&ax, &ay), (&bx, &by), (&p.0, &p.1)) {
+                Ordering::Greater => left += 1,
+                Ordering::Equal => on += 1,
+                Ordering::Less => {}
+            }
+        }
+        let area = area_left_exact(a, b);
+        let closed = qi(left + on, n) - &area;
+        let open = &area - qi(left, n);
+        for v in [closed, open] {
+            if v > best {
+                best = v;
+            }
+        }
+    }
+    let _ = Q::one();
+    best
+}

@@ -1,0 +1,92 @@
+//! Metamorphic properties: the 8 symmetries of the square and any permutation of the input leave
+//! the discrepancy unchanged.
+//!
+//! Points are snapped to multiples of 2^-40 so that `1 − x` is exact and each symmetry maps the set
+//! to its exact image (for other doubles `1 − x` rounds, and the image is a different set).
+
+mod common;
+
+use common::*;
+use jaggies::discrepancy::{discrepancy, Algorithm};
+use jaggies::text::format_points;
+use jaggies::Point;
+
+type Symmetry = (&'static str, fn(Point) -> Point);
+
+const SYMMETRIES: [Symmetry; 8] = [
+    ("identity", |p| p),
+    ("rotate 90", |p| Point::new(1.0 - p.y, p.x)),
+    ("rotate 180", |p| Point::new(1.0 - p.x, 1.0 - p.y)),
+    ("rotate 270", |p| Point::new(p.y, 1.0 - p.x)),
+    ("mirror x", |p| Point::new(1.0 - p.x, p.y)),
+    ("mirror y", |p| Point::new(p.x, 1.0 - p.y)),
+    ("transpose", |p| Point::new(p.y, p.x)),
+    ("anti-transpose", |p| Point::new(1.0 - p.y, 1.0 - p.x)),
+];
+
+fn snap(p: Point) -> Point {
+    let s = (1u64 << 40) as f64;
+    Point::new((p.x * s).round() / s, (p.y * s).round() / s)
+}
+
+#[test]
+fn symmetries_of_the_square_leave_the_value_unchanged() {
+    let mut rng = Rng::new(0x5e77_0001);
+    for case in 0..2000 {
+        let family = FAMILIES[case % FAMILIES.len()];
+        let n = 1 + rng.below(40) as usize;
+        let points: Vec<Point> = generate(&mut rng, family, n).into_iter().map(snap).collect();
+        for algorithm in Algorithm::ALL {
+            let reference = discrepancy(&set(&points), algorithm).value;
+            for (name, f) in SYMMETRIES {
+                let image: Vec<Point> = points.iter().map(|&p| f(p)).collect();
+                let d = discrepancy(&set(&image), algorithm);
+                assert!(
+                    (d.value - reference).abs() <= 1e-14,
+                    "case {case} ({family:?}) by {algorithm}, {name}: {} vs {reference}\n{}",
+                    d.value,
+                    format_points(&points, None)
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn permutations_leave_the_result_bit_for_bit_unchanged() {
+    let mut rng = Rng::new(0x5e77_0002);
+    for case in 0..2000 {
+        let family = FAMILIES[case % FAMILIES.len()];
+        let n = 1 + rng.below(40) as usize;
+        let points = generate(&mut rng, family, n);
+        let mut shuffled = points.clone();
+        for i in (1..shuffled.len()).rev() {
+            shuffled.swap(i, rng.below(i as u64 + 1) as usize);
+        }
+        for algorithm in Algorithm::ALL {
+            let a = discrepancy(&set(&points), algorithm);
+            let b = discrepancy(&set(&shuffled), algorithm);
+            // The algorithms work on the sorted distinct points, so even the witness is the same.
+            assert_eq!(a, b, "case {case} ({family:?}) by {algorithm}");
+        }
+    }
+}
+
+#[test]
+fn replicating_every_point_leaves_the_value_unchanged() {
+    // Counts are fractions of n: k copies of every point change no fraction. This exercises the
+    // duplicate handling (multiplicities) of every algorithm.
+    let mut rng = Rng::new(0x5e77_0003);
+    for case in 0..1000 {
+        let family = FAMILIES[case % FAMILIES.len()];
+        let n = 1 + rng.below(20) as usize;
+        let points = generate(&mut rng, family, n);
+        let k = 2 + rng.below(3) as usize;
+        let replicated: Vec<Point> = points.iter().flat_map(|&p| std::iter::repeat_n(p, k)).collect();
+        for algorithm in Algorithm::ALL {
+            let a = discrepancy(&set(&points), algorithm).value;
+            let b = discrepancy(&set(&replicated), algorithm).value;
+            assert!((a - b).abs() <= 1e-15, "case {case} ({family:?}) by {algorithm}: {a} vs {b} with {k} copies");
+        }
+    }
+}

@@ -1,0 +1,203 @@
+//! The exact predicates against exact rational arithmetic, on generated near-degenerate triples:
+//! collinear points nudged by a few ulps, lattice points, and coordinates scaled down to `1e-300`
+//! and into the subnormals (`5e-324`), where products underflow and a floating-point filter alone
+//! would be wrong.
+
+mod common;
+
+use common::*;
+use jaggies::predicates::*;
+use num_traits::Signed;
+use std::cmp::Ordering;
+
+fn nudge(x: f64, ulps: i64) -> f64 {
+    let mut v = x;
+    for _ in 0..ulps.abs() {
+        v = if ulps > 0 { v.next_up() } else { v.next_down() };
+    }
+    v
+}
+
+fn exact_sign(a: Point, b: Point, c: Point) -> Sign {
+    let (a, b, c) = (qp(a), qp(b), qp(c));
+    Sign::from_ordering(orient_exact((&a.0, &a.1), (&b.0, &b.1), (&c.0, &c.1)))
+}
+
+/// A triple that is collinear or within a few ulps of it, at a random scale.
+fn near_degenerate_triple(rng: &mut Rng) -> [Point; 3] {
+    let scale = match rng.below(4) {
+        0 => 1.0,
+        1 => 1e-300,
+        2 => f64::from_bits(1 + rng.below(1 << 20)), // subnormal
+        _ => 2f64.powi(-(rng.below(1074) as i32)),
+    };
+    let point = |rng: &mut Rng| -> Point {
+        if rng.chance(0.3) {
+            let d = 1 + rng.below(12);
+            Point::new(rng.below(d + 1) as f64 / d as f64, rng.below(d + 1) as f64 / d as f64)
+        } else {
+            Point::new(rng.unit(), rng.unit())
+        }
+    };
+    let a = point(rng);
+    let b = point(rng);
+    let t = match rng.below(3) {
+        0 => rng.unit(),
+        1 => rng.below(5) as f64 / 4.0,
+        _ => 1.0 + rng.unit(),
+    };
+    let mut c = Point::new(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
+    if rng.chance(0.6) {
+        c.x = nudge(c.x, rng.below(7) as i64 - 3);
+        c.y = nudge(c.y, rng.below(7) as i64 - 3);
+    }
+    let mut triple = [a, b, c].map(|p| Point::new(p.x * scale, p.y * scale));
+    // Mix magnitudes: sometimes one point stays at full scale.
+    if rng.chance(0.2) {
+        let k = rng.below(3) as usize;
+        triple[k] = point(rng);
+    }
+    // Shuffle so that the nudged point is not always last.
+    let k = rng.below(3) as usize;
+    triple.swap(k, 2);
+    triple
+}
+
+#[test]
+fn orient2d_matches_rational_arithmetic_on_near_degenerate_triples() {
+    let mut rng = Rng::new(0x0121_7e47);
+    let (mut zero, mut nonzero_after_filter) = (0, 0);
+    for case in 0..200_000 {
+        let [a, b, c] = near_degenerate_triple(&mut rng);
+        let expected = exact_sign(a, b, c);
+        let got = orient2d(a, b, c);
+        assert_eq!(got, expected, "case {case}: orient2d({a:?}, {b:?}, {c:?})");
+        assert_eq!(orient2d_exact(a, b, c), expected, "case {case}: exact stage");
+        // Antisymmetry and cyclic symmetry, decided independently each time.
+        assert_eq!(orient2d(b, a, c), expected.reversed(), "case {case}: swap");
+        assert_eq!(orient2d(b, c, a), expected, "case {case}: rotate");
+        if expected == Sign::Zero {
+            zero += 1;
+        } else {
+            // Count the non-zero cases whose float evaluation is wrong or zero: the ones that need
+            // the exact stage to be right.
+            let det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+            if det == 0.0 || (det > 0.0) != (expected == Sign::Positive) {
+                nonzero_after_filter += 1;
+            }
+        }
+    }
+    // The generator must actually exercise both the exactly degenerate and the hard non-degenerate
+    // cases, or this test proves little.
+    assert!(zero > 10_000, "only {zero} collinear triples");
+    assert!(nonzero_after_filter > 1_000, "only {nonzero_after_filter} triples where naive floats fail");
+}
+
+#[test]
+fn named_case_products_underflow() {
+    // (0,0), (t, t), (t, 2t) with t = 5e-324: det = t² > 0, every float product is 0.
+    let t = f64::from_bits(1);
+    let (a, b, c) = (Point::new(0.0, 0.0), Point::new(t, t), Point::new(t, 2.0 * t));
+    assert_eq!(exact_sign(a, b, c), Sign::Positive);
+    assert_eq!(orient2d(a, b, c), Sign::Positive);
+    // 1e-300 scale: det ~ 1e-600 underflows.
+    let s = 1e-300;
+    let (a, b, c) = (Point::new(0.1 * s, 0.2 * s), Point::new(0.3 * s, 0.7 * s), Point::new(0.5 * s, 1.2 * s));
+    assert_eq!(orient2d(a, b, c), exact_sign(a, b, c));
+}
+
+#[test]
+fn named_case_underflow_flips_the_float_sign() {
+    // Constructed (not found by chance): `a.x − c.x` rounds, and the two products straddle
+    // 1.5·2^-1074 within 2^-1179, so the float determinant is +5e-324 while the exact one is
+    // negative. Shewchuk's relative bound alone would accept the float sign; the filter's absolute
+    // underflow term sends this case to the exact stage.
+    let a = Point::new(4.4455174736730474e-162, 8.891034997940306e-162);
+    let b = Point::new(8.335345310569045e-163, 1.6670690716002235e-162);
+    let c = Point::new(1.2338789709326767e-178, 0.0);
+    let float_det = (a.x - c.x) * (b.y - c.y) - (a.y - c.y) * (b.x - c.x);
+    assert!(float_det > 0.0, "the construction must fool plain floats");
+    assert_eq!(exact_sign(a, b, c), Sign::Negative);
+    assert_eq!(orient2d(a, b, c), Sign::Negative);
+}
+
+#[test]
+fn pencil_order_matches_rational_slopes() {
+    // cmp_pencil_direction against the exact order of folded directions computed in rationals
+    // (angle of the lexicographically positive direction, compared by cross product).
+    let mut rng = Rng::new(0x0121_7e48);
+    for case in 0..50_000 {
+        let [centre, q1, q2] = near_degenerate_triple(&mut rng);
+        if q1 == centre || q2 == centre {
+            continue;
+        }
+        let fold = |q: Point| {
+            let (cx, cy) = qp(centre);
+            let (x, y) = qp(q);
+            let (dx, dy) = (&x - &cx, &y - &cy);
+            let positive = dx > num_traits::Zero::zero() || (dx == num_traits::Zero::zero() && dy > num_traits::Zero::zero());
+            if positive {
+                (dx, dy)
+            } else {
+                (-dx, -dy)
+            }
+        };
+        let (v1, v2) = (fold(q1), fold(q2));
+        let cross = &v1.0 * &v2.1 - &v1.1 * &v2.0;
+        let expected = cross.cmp(&num_traits::Zero::zero()).reverse();
+        let got = cmp_pencil_direction(centre, q1, pencil_half(centre, q1), q2, pencil_half(centre, q2));
+        assert_eq!(got, expected, "case {case}: {centre:?} {q1:?} {q2:?}");
+    }
+}
+
+#[test]
+fn dual_predicates_match_rational_dual_geometry() {
+    // The dual line r*: y = rx·x − ry against the vertex p* ∩ q*, computed in rationals in the dual
+    // plane itself (not via the primal orientation the library uses).
+    let mut rng = Rng::new(0x0121_7e49);
+    for case in 0..50_000 {
+        let [p, q, r] = near_degenerate_triple(&mut rng);
+        if p.x == q.x {
+            continue;
+        }
+        let (px, py) = qp(p);
+        let (qx, qy) = qp(q);
+        let (rx, ry) = qp(r);
+        // p*: y = px x − py ; q*: y = qx x − qy  =>  x = (py − qy)/(px − qx)
+        let x = (&py - &qy) / (&px - &qx);
+        let y = &px * &x - &py;
+        let r_at_x = &rx * &x - &ry;
+        let expected = Sign::from_ordering(r_at_x.cmp(&y));
+        assert_eq!(dual_line_above_vertex(r, p, q), expected, "case {case}: {p:?} {q:?} {r:?}");
+    }
+    // Order at ±∞ against the dual lines evaluated far out, exactly.
+    for case in 0..20_000 {
+        let [p, q, _] = near_degenerate_triple(&mut rng);
+        if p == q {
+            continue;
+        }
+        let (px, py) = qp(p);
+        let (qx, qy) = qp(q);
+        let far = if px == qx { qi(1, 1) } else { (&py - &qy).abs() / (&px - &qx).abs() + qi(1, 1) };
+        let at = |x: &Q, ax: &Q, ay: &Q| ax * x - ay;
+        let plus = Sign::from_ordering(at(&far, &px, &py).cmp(&at(&far, &qx, &qy)));
+        let minus_x = -far.clone();
+        let minus = Sign::from_ordering(at(&minus_x, &px, &py).cmp(&at(&minus_x, &qx, &qy)));
+        assert_eq!(Sign::from_ordering(cmp_dual_at_plus_infinity(p, q)), plus, "case {case} +inf");
+        assert_eq!(Sign::from_ordering(cmp_dual_at_minus_infinity(p, q)), minus, "case {case} -inf");
+    }
+}
+
+#[test]
+fn affine_sign_matches_rationals() {
+    let mut rng = Rng::new(0x0121_7e4a);
+    for case in 0..50_000 {
+        let [p, p2, r] = near_degenerate_triple(&mut rng);
+        // The line through p and p2 as a·x + b·y = c, evaluated at r; c nudged to make near-ties.
+        let (a, b) = (p2.y - p.y, p.x - p2.x);
+        let c = nudge(a * p.x + b * p.y, rng.below(5) as i64 - 2);
+        let expected = (q(a) * q(r.x) + q(b) * q(r.y) - q(c)).cmp(&num_traits::Zero::zero());
+        assert_eq!(affine_sign(a, b, c, r.x, r.y), Sign::from_ordering(expected), "case {case}");
+    }
+    let _ = Ordering::Equal;
+}
