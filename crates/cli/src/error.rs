@@ -1,0 +1,38 @@
+//! Errors of the command line and their exit codes: 2 for bad input or usage, 1 for internal errors.
+
+use std::fmt;
+
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input, bad usage, or a request the tool refuses (exit code 2).
+    Input(String),
+    /// Something that should not happen, or the system failing us (exit code 1).
+    Internal(String),
+}
+
+impl CliError {
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            CliError::Input(_) => 2,
+            CliError::Internal(_) => 1,
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CliError::Input(m) | CliError::Internal(m) => f.write_str(m),
+        }
+    }
+}
+
+pub fn input(message: impl Into<String>) -> CliError {
+    CliError::Input(message.into())
+}
+
+pub fn internal(message: impl Into<String>) -> CliError {
+    CliError::Internal(message.into())
+}
+
+pub type Result<T> = std::result::Result<T, CliError>;

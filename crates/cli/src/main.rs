@@ -1,0 +1,59 @@
+//! `jaggies`: the command line. A thin layer: it parses arguments, reads and writes files, shows
+//! progress, and reports; everything it computes comes from the library crates.
+#![forbid(unsafe_code)]
+
+mod commands;
+mod error;
+mod input;
+mod output;
+
+use clap::{Parser, Subcommand};
+use error::CliError;
+
+#[derive(Parser, Debug)]
+#[command(name = "jaggies", version, about = "Exact half-plane discrepancy of supersampling patterns")]
+struct Cli {
+    /// Worker threads (default: all cores).
+    #[arg(long, global = true)]
+    threads: Option<usize>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// The exact half-plane discrepancy of a sample set, with its witness.
+    Discrepancy(commands::discrepancy::Args),
+}
+
+fn run(cli: Cli) -> error::Result<()> {
+    if let Some(threads) = cli.threads {
+        if threads == 0 {
+            return Err(error::input("--threads: must be at least 1"));
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build_global()
+            .map_err(|e| error::internal(format!("cannot start {threads} threads: {e}")))?;
+    }
+    match cli.command {
+        Command::Discrepancy(args) => commands::discrepancy::run(&args),
+    }
+}
+
+fn main() {
+    let cli = Cli::parse(); // usage errors exit with code 2
+    // A panic is a bug, never the user's fault: report it as an internal error (exit code 1).
+    std::panic::set_hook(Box::new(|info| {
+        eprintln!("jaggies: internal error: {info}");
+    }));
+    let code = match std::panic::catch_unwind(|| run(cli)) {
+        Ok(Ok(())) => 0,
+        Ok(Err(e)) => {
+            eprintln!("jaggies: {e}");
+            e.exit_code()
+        }
+        Err(_) => CliError::Internal(String::new()).exit_code(),
+    };
+    std::process::exit(code);
+}
