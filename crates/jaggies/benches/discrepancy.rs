@@ -41,6 +41,24 @@ fn bench(c: &mut Criterion) {
         }
     }
     group.finish();
+
+    // Degenerate input: a centred k × k grid (collinear rows, columns and diagonals, equal x), where
+    // the exact stages do the work.
+    let mut group = c.benchmark_group("discrepancy-grid");
+    for k in [16usize, 32] {
+        let set = SampleSet::new(
+            (0..k * k)
+                .map(|i| Point::new(((i / k) as f64 + 0.5) / k as f64, ((i % k) as f64 + 0.5) / k as f64))
+                .collect(),
+        )
+        .unwrap();
+        group.sample_size(10);
+        group.bench_with_input(BenchmarkId::new("angular-1-thread", k * k), &set, |b, s| {
+            one_thread.install(|| b.iter(|| angular::discrepancy(s)))
+        });
+        group.bench_with_input(BenchmarkId::new("brute", k * k), &set, |b, s| b.iter(|| brute::discrepancy(s)));
+    }
+    group.finish();
 }
 
 criterion_group!(benches, bench);

@@ -34,8 +34,8 @@
 //! of the same sweep ([`CornerEvents`]): between events the rotating line leaves the pixel through
 //! fixed edges, decided exactly, so each area is a two-term formula ([`area_left_of_chord`]).
 //!
-//! *Pruning.* Rotating about an interior centre, the area is 1-Lipschitz in the angle, and the angle
-//! is within a factor 2 of the pseudo-angle; so the key difference to the last line whose area was
+//! *Pruning.* Rotating about an interior centre, the area is `R²/2`-Lipschitz in the angle (`R` the
+//! distance to the farthest corner), and the angle is within a factor 2 of the pseudo-angle; so the key difference to the last line whose area was
 //! constructed bounds the area of the next ([`area_reach`]). When no area in that interval lets the
 //! line strictly beat the best so far ([`Best::cannot_improve`]), its area is not constructed.
 //! Skipped lines could not have replaced the best (ties keep the earlier one), so the result, witness
@@ -48,7 +48,7 @@
 
 use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
 use crate::construct::{area_left_of_chord, Edge};
-use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, is_after, pencil_half, pencil_key, Point, Sign};
+use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
 use crate::sample_set::{Distinct, SampleSet};
 use rayon::prelude::*;
 use std::cmp::Ordering;
@@ -76,6 +76,8 @@ pub(crate) struct Scratch {
     bucket_counts: Vec<u32>,
     /// The lines a sweep evaluates, collected before any is evaluated (see [`sweep`]).
     candidates: Vec<Candidate>,
+    /// Construct every area (tests compare this with the pruned sweep).
+    no_pruning: bool,
 }
 
 /// A line through the centre to evaluate: the entry of one point on it (the representative: a
@@ -319,15 +321,24 @@ fn make_exact(pencil: &Pencil, order: &mut [u64]) {
 
 /// How far the area left of a line through an interior centre can move while the line turns from
 /// one direction to another whose [`pencil_key`] is `key_difference` units later, including the
-/// rounding of both constructed areas.
+/// rounding of both constructed areas; `lipschitz` is [`area_lipschitz`] of the centre.
 ///
-/// `|dA/dθ| = |r₁² − r₂²| / 2 ≤ 1` (`r₁, r₂ ≤ √2` are the distances to the boundary along the line),
-/// the pseudo-angle has `dt/dθ ≥ 1/2`, and keys are `t` in units of `1/(2^31 − 1)` within one unit
-/// each way: `|ΔA| ≤ 2·(Δkey + 2)/(2^31 − 1)`. The `1e-12` covers the constructions' rounding
-/// (about `1e-15`) with room to spare.
+/// `|dA/dθ| = |r₁² − r₂²| / 2 ≤ R²/2` (`r₁, r₂` are the distances from the centre to where the line
+/// leaves the pixel, at most the distance `R` to the farthest corner), the pseudo-angle has
+/// `dt/dθ ≥ 1/2`, and keys are `t` in units of `1/(2^31 − 1)` within one unit each way (`1/2 +
+/// 10⁻⁵`, in fact): `|ΔA| ≤ (R²/2)·2·(Δkey + 2)/(2^31 − 1)`. The `1e-12` covers the constructions'
+/// rounding (about `1e-15`) with room to spare.
 #[inline]
-fn area_reach(key_difference: u32) -> f64 {
-    (key_difference as f64 + 2.0) * (2.0 / 2147483647.0) + 1e-12
+fn area_reach(key_difference: u32, lipschitz: f64) -> f64 {
+    (key_difference as f64 + 2.0) * (2.0 / 2147483647.0) * lipschitz + 1e-12
+}
+
+/// `R²/2` for the distance `R` from `centre` to the farthest pixel corner, rounded up generously
+/// (it bounds a pruning interval; see [`area_reach`]).
+fn area_lipschitz(centre: Point) -> f64 {
+    let dx = centre.x.max(1.0 - centre.x);
+    let dy = centre.y.max(1.0 - centre.y);
+    (dx * dx + dy * dy) / 2.0 * (1.0 + 1e-9)
 }
 
 /// The directions from an interior centre to the pixel's corners, as events of the sweep: between
@@ -393,47 +404,41 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
     debug_assert_eq!(weights.len(), m + 6, "weights of the points, then zeros for partners");
     let partners = boundary_partners(centre);
     let pencil = Pencil { d, centre, partners: partners.as_slice() };
-    let Scratch { order, unsorted, bucket_counts, candidates } = scratch;
+    let Scratch { order, unsorted, bucket_counts, candidates, no_pruning } = scratch;
 
     // Every other point and every partner, with its key and side; the points after the centre are
-    // the ones left of the starting direction. Branch-free: the side is unpredictable.
-    let entry = |j: usize, q: Point| {
-        let after = is_after(centre, q);
-        let half = if after { Sign::Positive } else { Sign::Negative };
-        (pencil_key(centre, q, half) as u64) << 32 | (after as u64) << 31 | j as u64
+    // the ones left of the starting direction. The distinct points are in lexicographic order, so
+    // the points after the centre are those after it in the array: no comparison needed.
+    let entry = |j: usize, q: Point, half: Sign| {
+        let after = (half == Sign::Positive) as u64;
+        (pencil_key(centre, q, half) as u64) << 32 | after << 31 | j as u64
     };
     let entries = m - 1 + pencil.partners.len();
     let buckets = BucketSort::new(entries, bucket_counts);
-    unsorted.clear();
-    unsorted.resize(entries, 0);
-    let mut left = 0u32;
+    // Every slot of these buffers is written before it is read: grow them, never clear them.
+    grow(unsorted, entries);
+    grow(order, entries);
+    grow(candidates, entries);
     let mut put = |slot: usize, e: u64| {
         unsorted[slot] = e;
         bucket_counts[buckets.bucket(e) + 1] += 1;
     };
-    for (j, (&q, &weight)) in d.points.iter().zip(weights).enumerate().take(i) {
-        let e = entry(j, q);
-        put(j, e);
-        left += weight & after_mask(e);
+    for (j, &q) in d.points[..i].iter().enumerate() {
+        put(j, entry(j, q, Sign::Negative));
     }
-    for (j, (&q, &weight)) in d.points.iter().zip(weights).enumerate().skip(i + 1) {
-        let e = entry(j, q);
-        put(j - 1, e);
-        left += weight & after_mask(e);
+    for (j, &q) in d.points.iter().enumerate().skip(i + 1) {
+        put(j - 1, entry(j, q, Sign::Positive));
     }
+    let mut left: u32 = weights[i + 1..m].iter().sum();
     for (k, &b) in pencil.partners.iter().enumerate() {
-        put(m - 1 + k, entry(m + k, b));
+        put(m - 1 + k, entry(m + k, b, pencil_half(centre, b)));
     }
-    order.clear();
-    order.resize(entries, 0);
-    let order = &mut order[..];
-    buckets.finish(unsorted, bucket_counts, order);
+    let order = &mut order[..entries];
+    buckets.finish(&unsorted[..entries], bucket_counts, order);
     make_exact(&pencil, order);
 
     // Pass 1: cut the order into groups and collect the lines to evaluate. Almost every group is a
     // single point, after or before the centre at random: that case is counted without branches.
-    candidates.clear();
-    candidates.resize(order.len(), Candidate::default());
     let mut count = 0;
     let mut k = 0;
     while k < order.len() {
@@ -489,6 +494,7 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
     let mut corners = CornerEvents::new(centre);
     // The last area constructed at this centre and its line's key, for pruning.
     let mut last_area: Option<(f64, u32)> = None;
+    let lipschitz = area_lipschitz(centre);
 
     for c in &candidates[..count] {
         let j = index_of(c.entry);
@@ -508,8 +514,8 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
             continue;
         }
         let key = key_of(c.entry);
-        let prunable = last_area.is_some_and(|(area, last_key)| {
-            let reach = area_reach(key.abs_diff(last_key));
+        let prunable = !*no_pruning && last_area.is_some_and(|(area, last_key)| {
+            let reach = area_reach(key.abs_diff(last_key), lipschitz);
             best.cannot_improve(c.left, c.on, area - reach, area + reach)
         });
         if !prunable {
@@ -521,8 +527,70 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
     }
 }
 
+/// Makes `buffer` at least `len` long, keeping (stale) contents.
+fn grow<T: Default + Clone>(buffer: &mut Vec<T>, len: usize) {
+    if buffer.len() < len {
+        buffer.resize(len, T::default());
+    }
+}
+
 /// All ones when the entry's point is after the centre, else zero: for counting without branches.
 #[inline]
 fn after_mask(entry: u64) -> u32 {
     0u32.wrapping_sub(((entry & AFTER_CENTRE) >> 31) as u32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn generated(seed: u64, n: usize) -> SampleSet {
+        // A small LCG is enough here: lattices and random points, with duplicates.
+        let mut s = seed;
+        let mut next = move || {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let lattice = seed % 3 == 0;
+        SampleSet::new(
+            (0..n)
+                .map(|_| {
+                    let (x, y) = (next(), next());
+                    if lattice {
+                        Point::new((x * 9.0).floor() / 8.0, (y * 9.0).floor() / 8.0)
+                    } else {
+                        Point::new(x, y)
+                    }
+                })
+                .collect(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn pruning_changes_nothing_not_even_the_witness() {
+        for seed in 0..300u64 {
+            let set = generated(seed, 1 + (seed as usize * 7) % 120);
+            let d = distinct(&set);
+            let fractions = fractions(d.n);
+            let pruned = discrepancy_of_distinct(&d, &fractions, &mut Scratch::default());
+            let full = discrepancy_of_distinct(&d, &fractions, &mut Scratch { no_pruning: true, ..Scratch::default() });
+            assert_eq!(pruned, full, "seed {seed}");
+        }
+    }
+
+    #[test]
+    fn threads_and_splitting_change_nothing() {
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        let three = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
+        for seed in 0..40u64 {
+            let set = generated(seed, PARALLEL_MIN_POINTS + (seed as usize * 13) % 200);
+            let d = distinct(&set);
+            let sequential = discrepancy_of_distinct(&d, &fractions(d.n), &mut Scratch::default());
+            for pool in [&one, &two, &three] {
+                assert_eq!(pool.install(|| discrepancy(&set)), sequential, "seed {seed}");
+            }
+        }
+    }
 }
