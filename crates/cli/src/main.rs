@@ -4,6 +4,7 @@
 
 mod commands;
 mod error;
+mod figures;
 mod input;
 mod output;
 
@@ -24,6 +25,8 @@ struct Cli {
 enum Command {
     /// The exact half-plane discrepancy of a sample set, with its witness.
     Discrepancy(commands::discrepancy::Args),
+    /// The dual line arrangement of a sample set: counts, levels, and a picture.
+    Arrangement(commands::arrangement::Args),
 }
 
 fn run(cli: Cli) -> error::Result<()> {
@@ -38,6 +41,7 @@ fn run(cli: Cli) -> error::Result<()> {
     }
     match cli.command {
         Command::Discrepancy(args) => commands::discrepancy::run(&args),
+        Command::Arrangement(args) => commands::arrangement::run(&args),
     }
 }
 

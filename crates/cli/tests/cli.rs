@@ -124,3 +124,47 @@ fn threads_do_not_change_the_answer() {
     let brute = jaggies(&["discrepancy", "--algorithm", "brute", "--json"], &text);
     assert!((parse(&brute)["discrepancy"].as_f64().unwrap() - a["discrepancy"].as_f64().unwrap()).abs() < 1e-12);
 }
+
+#[test]
+fn arrangement_counts_and_levels_of_a_small_grid() {
+    // Worked by hand: the 2 × 2 grid has 4 primal lines through pairs of points with different x
+    // (two rows, two diagonals), so 4 crossings; each dual line meets 2 others: 3 edges each; F = E − V + 1.
+    // Points strictly below: row y = 1/4: 0, row y = 3/4: 2, each diagonal: 1.
+    let o = jaggies(&["arrangement"], GRID_2);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "lines 4\nvertices 4\nedges 12\nfaces 9\nmax_level 2\nlevel_sum 4\n");
+    // Parallel dual lines (one column): no crossings.
+    let o = jaggies(&["arrangement", "--json"], "0.5 0.1\n0.5 0.4\n0.5 0.9\n");
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!((v["lines"].as_u64(), v["vertices"].as_u64(), v["edges"].as_u64(), v["faces"].as_u64()), (Some(3), Some(0), Some(3), Some(4)));
+}
+
+#[test]
+fn arrangement_draws_an_svg_and_refuses_over_the_memory_limit() {
+    let dir = std::env::temp_dir().join(format!("jaggies-cli-svg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("a.svg");
+    let o = jaggies(&["arrangement", "--svg", svg.to_str().unwrap()], GRID_2);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<?xml") && text.contains("<svg") && text.trim_end().ends_with("</svg>"));
+    // Four crossings drawn as dots, four sample points.
+    assert_eq!(text.matches("<circle").count(), 8);
+    let o = jaggies(&["arrangement", "--memory-limit", "1K"], GRID_2);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("angular"), "{}", stderr(&o));
+    let o = jaggies(&["discrepancy", "--algorithm", "arrangement", "--memory-limit", "1K"], GRID_2);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("angular"), "{}", stderr(&o));
+    let o = jaggies(&["arrangement", "--memory-limit", "lots"], GRID_2);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn the_three_algorithms_agree_on_the_command_line() {
+    let example = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/hammersley-16.txt");
+    for algorithm in ["brute", "angular", "arrangement"] {
+        let o = jaggies(&["discrepancy", "--algorithm", algorithm, example], "");
+        assert_eq!(stdout(&o), "0.18554687500000000\n", "{algorithm}");
+    }
+}

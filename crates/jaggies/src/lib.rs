@@ -6,8 +6,10 @@
 //! used only for measured quantities in [`construct`].
 #![forbid(unsafe_code)]
 
+pub mod arrangement;
 pub mod construct;
 pub mod discrepancy;
+pub mod dual;
 pub mod predicates;
 pub mod sample_set;
 pub mod text;

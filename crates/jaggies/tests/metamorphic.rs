@@ -37,10 +37,10 @@ fn symmetries_of_the_square_leave_the_value_unchanged() {
         let n = 1 + rng.below(40) as usize;
         let points: Vec<Point> = generate(&mut rng, family, n).into_iter().map(snap).collect();
         for algorithm in Algorithm::ALL {
-            let reference = discrepancy(&set(&points), algorithm).value;
+            let reference = discrepancy(&set(&points), algorithm).expect("within the memory limit").value;
             for (name, f) in SYMMETRIES {
                 let image: Vec<Point> = points.iter().map(|&p| f(p)).collect();
-                let d = discrepancy(&set(&image), algorithm);
+                let d = discrepancy(&set(&image), algorithm).expect("within the memory limit");
                 assert!(
                     (d.value - reference).abs() <= 1e-14,
                     "case {case} ({family:?}) by {algorithm}, {name}: {} vs {reference}\n{}",
@@ -64,8 +64,8 @@ fn permutations_leave_the_result_bit_for_bit_unchanged() {
             shuffled.swap(i, rng.below(i as u64 + 1) as usize);
         }
         for algorithm in Algorithm::ALL {
-            let a = discrepancy(&set(&points), algorithm);
-            let b = discrepancy(&set(&shuffled), algorithm);
+            let a = discrepancy(&set(&points), algorithm).expect("within the memory limit");
+            let b = discrepancy(&set(&shuffled), algorithm).expect("within the memory limit");
             // The algorithms work on the sorted distinct points, so even the witness is the same.
             assert_eq!(a, b, "case {case} ({family:?}) by {algorithm}");
         }
@@ -84,8 +84,8 @@ fn replicating_every_point_leaves_the_value_unchanged() {
         let k = 2 + rng.below(3) as usize;
         let replicated: Vec<Point> = points.iter().flat_map(|&p| std::iter::repeat_n(p, k)).collect();
         for algorithm in Algorithm::ALL {
-            let a = discrepancy(&set(&points), algorithm).value;
-            let b = discrepancy(&set(&replicated), algorithm).value;
+            let a = discrepancy(&set(&points), algorithm).expect("within the memory limit").value;
+            let b = discrepancy(&set(&replicated), algorithm).expect("within the memory limit").value;
             assert!((a - b).abs() <= 1e-15, "case {case} ({family:?}) by {algorithm}: {a} vs {b} with {k} copies");
         }
     }

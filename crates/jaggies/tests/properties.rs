@@ -15,7 +15,7 @@ use num_traits::ToPrimitive;
 fn disagreement(points: &[Point], algorithm: Algorithm) -> Option<String> {
     let s = set(points);
     let reference = brute::discrepancy(&s);
-    let d = discrepancy(&s, algorithm);
+    let d = discrepancy(&s, algorithm).expect("within the memory limit");
     if (d.value - reference.value).abs() > 1e-12 {
         return Some(format!("{algorithm} gives {}, brute {}", d.value, reference.value));
     }
@@ -43,7 +43,7 @@ fn every_algorithm_agrees_with_brute_on_ten_thousand_degenerate_sets() {
             // The witness of the fast algorithms is checked on every case too.
             let s = set(&points);
             for algorithm in Algorithm::ALL {
-                let d = discrepancy(&s, algorithm);
+                let d = discrepancy(&s, algorithm).expect("within the memory limit");
                 assert_witness_attains(&s, &d, &format!("case {cases} ({family:?}) by {algorithm}"));
             }
             cases += 1;

@@ -17,7 +17,7 @@ fn public_vectors_every_algorithm() {
         let exact = v.exact.to_f64().unwrap();
         assert!((exact - v.discrepancy).abs() <= 1e-15, "{}: file's double and rational disagree", v.name);
         for algorithm in Algorithm::ALL {
-            let d = discrepancy(&set, algorithm);
+            let d = discrepancy(&set, algorithm).expect("within the memory limit");
             assert!(
                 (d.value - v.discrepancy).abs() <= 1e-12,
                 "{} by {algorithm}: got {}, expected {} ({})",

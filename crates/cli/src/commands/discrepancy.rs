@@ -1,9 +1,9 @@
 //! `jaggies discrepancy`: the exact half-plane discrepancy of a sample set.
 
-use crate::error::Result;
+use crate::error::{input, Result};
 use crate::input::read_sample_set;
-use crate::output::witness_json;
-use jaggies::discrepancy::{discrepancy, Algorithm};
+use crate::output::{parse_bytes, witness_json};
+use jaggies::discrepancy::{angular, arrangement, brute, Algorithm};
 use jaggies::text::format_significant;
 use serde_json::json;
 use std::path::PathBuf;
@@ -17,6 +17,9 @@ pub struct Args {
     /// Print a JSON object with the value, the witness half-plane and the time taken.
     #[arg(long)]
     pub json: bool,
+    /// Memory the `arrangement` algorithm may use (bytes, or with K, M, G, T); it refuses larger sets.
+    #[arg(long, value_parser = parse_bytes, default_value = "4G")]
+    pub memory_limit: usize,
     /// The sample set: one point `x y` per line; `-` or nothing for standard input.
     pub file: Option<PathBuf>,
 }
@@ -28,7 +31,13 @@ pub fn parse_algorithm(s: &str) -> std::result::Result<Algorithm, String> {
 pub fn run(args: &Args) -> Result<()> {
     let set = read_sample_set(args.file.as_deref())?;
     let start = Instant::now();
-    let d = discrepancy(&set, args.algorithm);
+    let d = match args.algorithm {
+        Algorithm::Brute => brute::discrepancy(&set),
+        Algorithm::Angular => angular::discrepancy(&set),
+        Algorithm::Arrangement => {
+            arrangement::discrepancy(&set, args.memory_limit).map_err(|e| input(e.to_string()))?
+        }
+    };
     let seconds = start.elapsed().as_secs_f64();
     if args.json {
         let out = json!({

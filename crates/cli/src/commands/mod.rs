@@ -1,1 +1,2 @@
+pub mod arrangement;
 pub mod discrepancy;

@@ -23,12 +23,14 @@
 //! The algorithms differ only in how they obtain the counts:
 //! - [`brute`]: count every candidate line directly, `O(n³)`. The oracle, kept forever.
 //! - [`angular`]: for each point, sort the others by direction exactly and rotate, `O(n² log n)`.
+//! - [`arrangement`]: the levels of the vertices of the dual line arrangement, `O(n²)` time and memory.
 //!
 //! *Invariants.* Duplicate points are merged into one point with a multiplicity before any
 //! geometry ([`Distinct`]); every count is a sum of multiplicities. Lines through several points are
 //! evaluated once (brute evaluates them once per pair, which is harmless).
 
 pub mod angular;
+pub mod arrangement;
 pub mod brute;
 pub mod check;
 
@@ -45,15 +47,18 @@ pub enum Algorithm {
     Brute,
     /// `O(n² log n)`: rotating a line about every point.
     Angular,
+    /// `O(n²)` time and memory: levels in the dual arrangement.
+    Arrangement,
 }
 
 impl Algorithm {
-    pub const ALL: [Algorithm; 2] = [Algorithm::Brute, Algorithm::Angular];
+    pub const ALL: [Algorithm; 3] = [Algorithm::Brute, Algorithm::Angular, Algorithm::Arrangement];
 
     pub fn name(self) -> &'static str {
         match self {
             Algorithm::Brute => "brute",
             Algorithm::Angular => "angular",
+            Algorithm::Arrangement => "arrangement",
         }
     }
 }
@@ -70,7 +75,7 @@ impl FromStr for Algorithm {
         Algorithm::ALL
             .into_iter()
             .find(|a| a.name() == s)
-            .ok_or_else(|| format!("unknown algorithm '{s}' (expected brute or angular)"))
+            .ok_or_else(|| format!("unknown algorithm '{s}' (expected brute, angular or arrangement)"))
     }
 }
 
@@ -120,11 +125,13 @@ pub struct Discrepancy {
     pub witness: Witness,
 }
 
-/// The exact half-plane discrepancy by the chosen algorithm.
-pub fn discrepancy(set: &SampleSet, algorithm: Algorithm) -> Discrepancy {
+/// The exact half-plane discrepancy by the chosen algorithm. `Arrangement` uses
+/// [`arrangement::DEFAULT_MEMORY_LIMIT`]; call [`arrangement::discrepancy`] to choose the limit.
+pub fn discrepancy(set: &SampleSet, algorithm: Algorithm) -> Result<Discrepancy, crate::arrangement::TooLarge> {
     match algorithm {
-        Algorithm::Brute => brute::discrepancy(set),
-        Algorithm::Angular => angular::discrepancy(set),
+        Algorithm::Brute => Ok(brute::discrepancy(set)),
+        Algorithm::Angular => Ok(angular::discrepancy(set)),
+        Algorithm::Arrangement => arrangement::discrepancy(set, arrangement::DEFAULT_MEMORY_LIMIT),
     }
 }
 

@@ -1,0 +1,49 @@
+//! The dual arrangement: construction (zone walking) and levels at n = 256 … 4096, and the
+//! discrepancy by `arrangement` against `angular`, on uniform random points with a fixed seed.
+//! Peak memory is measured per process by `jaggies arrangement --json` (see docs/benchmarks.md).
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use jaggies::arrangement::{levels::levels, Arrangement};
+use jaggies::discrepancy::{angular, arrangement};
+use jaggies::sample_set::Distinct;
+use jaggies::{Point, SampleSet};
+use std::time::Duration;
+
+fn random_set(n: usize, seed: u64) -> SampleSet {
+    let mut s = seed;
+    let mut next = move || {
+        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = s;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    SampleSet::new((0..n).map(|_| Point::new(next(), next())).collect()).unwrap()
+}
+
+fn bench(c: &mut Criterion) {
+    let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let mut group = c.benchmark_group("arrangement");
+    group.sample_size(10).warm_up_time(Duration::from_secs(1));
+    for n in [256usize, 1024, 2048, 4096] {
+        let set = random_set(n, 0x6a61_6767 + n as u64);
+        let d = Distinct::new(set.points());
+        group.measurement_time(Duration::from_secs(if n >= 2048 { 30 } else { 8 }));
+        group.bench_with_input(BenchmarkId::new("build", n), &d, |b, d| b.iter(|| Arrangement::from_distinct(d)));
+        let built = Arrangement::from_distinct(&d);
+        group.bench_with_input(BenchmarkId::new("levels", n), &built, |b, a| b.iter(|| levels(a)));
+        drop(built);
+        if n <= 2048 {
+            group.bench_with_input(BenchmarkId::new("discrepancy-arrangement", n), &set, |b, s| {
+                b.iter(|| arrangement::discrepancy(s, usize::MAX).unwrap())
+            });
+            group.bench_with_input(BenchmarkId::new("discrepancy-angular-1-thread", n), &set, |b, s| {
+                one_thread.install(|| b.iter(|| angular::discrepancy(s)))
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

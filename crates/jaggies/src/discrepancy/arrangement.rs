@@ -1,0 +1,74 @@
+//! Discrepancy from the levels of the dual arrangement: `O(n²)` time and memory.
+//!
+//! Every crossing of the arrangement is a primal line through two or more sample points, and its
+//! level and multiplicity are the counts strictly below it and on it ([`crate::arrangement::levels`]).
+//! The vertical lines through points that share an `x` (parallel dual lines, which never cross) come
+//! from the groups of equal `x` in the sorted points, and the single-point candidates of every
+//! point are counted directly, `O(n)` each. The memory the arrangement needs is estimated before it
+//! is built, and a request over the limit is refused.
+
+use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
+use crate::arrangement::{levels::levels, Arrangement, TooLarge, VertexKind};
+use crate::predicates::{orient2d, Sign};
+use crate::sample_set::SampleSet;
+
+/// The default limit on the arrangement's memory: 4 GiB.
+pub const DEFAULT_MEMORY_LIMIT: usize = 4 << 30;
+
+/// The exact half-plane discrepancy from the arrangement's levels, or [`TooLarge`] when the
+/// arrangement would need more than `memory_limit` bytes.
+pub fn discrepancy(set: &SampleSet, memory_limit: usize) -> Result<Discrepancy, TooLarge> {
+    let d = distinct(set);
+    let estimated_bytes = Arrangement::estimated_bytes(d.len());
+    if estimated_bytes > memory_limit {
+        return Err(TooLarge { lines: d.len(), estimated_bytes, limit_bytes: memory_limit });
+    }
+    let arrangement = Arrangement::from_distinct(&d);
+    let levels = levels(&arrangement);
+    let fractions = fractions(d.n);
+    let mut best = Best::new(&fractions);
+    let lines = arrangement.lines();
+
+    // Lines through two or more points: one per crossing, below it `level` points, on it `on`.
+    for (v, kind) in arrangement.vertex_kinds().iter().enumerate() {
+        if let VertexKind::Crossing(a, b) = *kind {
+            let (p, q) = (lines[a as usize], lines[b as usize]);
+            let (left, right) = if p.x < q.x { (p, q) } else { (q, p) };
+            // Below the line is left of the direction from its right point to its left point.
+            best.offer(right, left, [Through::Sample, Through::Sample], levels.level(v), levels.on(v));
+        }
+    }
+
+    // Vertical lines: points sharing an x, consecutive in the sorted order. Directed upwards, the
+    // left side holds the points with smaller x.
+    let mut before = 0u32;
+    let mut start = 0;
+    while start < d.len() {
+        let mut end = start + 1;
+        while end < d.len() && d.points[end].x == d.points[start].x {
+            end += 1;
+        }
+        let on: u32 = d.weights[start..end].iter().sum();
+        if end - start > 1 {
+            best.offer(d.points[start], d.points[end - 1], [Through::Sample, Through::Sample], before, on);
+        }
+        before += on;
+        start = end;
+    }
+
+    // Single-point candidates, counted directly.
+    for &p in &d.points {
+        for &b in boundary_partners(p).as_slice() {
+            let (mut left, mut on) = (0, 0);
+            for (&q, &w) in d.points.iter().zip(&d.weights) {
+                match orient2d(p, b, q) {
+                    Sign::Positive => left += w,
+                    Sign::Zero => on += w,
+                    Sign::Negative => {}
+                }
+            }
+            best.offer(p, b, [Through::Sample, Through::Boundary], left, on);
+        }
+    }
+    Ok(best.finish())
+}
