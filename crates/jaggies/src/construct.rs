@@ -70,13 +70,14 @@ pub fn area_left_of(a: Point, b: Point) -> f64 {
     polygon_area(&polygon[..len])
 }
 
-/// A side of the pixel.
+/// A side of the pixel, numbered counter-clockwise from the bottom (edge `e` runs from corner `e` to
+/// corner `e + 1` of [`PIXEL_CORNERS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Edge {
-    Bottom,
-    Right,
-    Top,
-    Left,
+    Bottom = 0,
+    Right = 1,
+    Top = 2,
+    Left = 3,
 }
 
 /// The area of the pixel to the left of the directed line through `c` with direction `u`, when the
@@ -85,29 +86,64 @@ pub enum Edge {
 /// is on the bottom, right or top edge and the backward one on the top, left or bottom edge. When
 /// the line passes through a corner either adjacent edge may be named: both give that corner.
 ///
-/// With the exits known, the left side is one of seven trapezoids or triangles (or their
-/// complements), each a two-term formula in the crossing coordinates: cheaper and no less accurate
-/// than clipping, which is what makes the rotational sweep cheap.
+/// The left side is the polygon: forward exit `F`, the corners counter-clockwise from `F`'s edge to
+/// the backward exit's edge, backward exit `B`. Its shoelace sum is
+/// `F × first + (the corners' own sum) + last × B + B × F`, where the corners and their sum depend
+/// only on the two edges: table lookups. With both crossings of each ray computed and selected by
+/// index, there is no branch on the shape, which a predictor would miss for every other line (the
+/// shapes vary from line to line); this is what makes the rotational sweeps cheap.
 #[inline]
 pub fn area_left_of_chord(c: Point, u: (f64, f64), forward: Edge, backward: Edge) -> f64 {
     let (ux, uy) = u;
-    // Where the line crosses the vertical x = x0 and the horizontal y = y0, clamped into the edge.
-    let y_at = |x0: f64| (c.y + (x0 - c.x) * (uy / ux)).clamp(0.0, 1.0);
-    let x_at = |y0: f64| (c.x + (y0 - c.y) * (ux / uy)).clamp(0.0, 1.0);
-    match (forward, backward) {
-        // Left side: the part of the pixel above the line (or left of it, for a steep line).
-        (Edge::Right, Edge::Left) => ((1.0 - y_at(1.0)) + (1.0 - y_at(0.0))) / 2.0,
-        (Edge::Right, Edge::Bottom) => 1.0 - (1.0 - x_at(0.0)) * y_at(1.0) / 2.0,
-        (Edge::Right, Edge::Top) => (1.0 - x_at(1.0)) * (1.0 - y_at(1.0)) / 2.0,
-        (Edge::Top, Edge::Left) => x_at(1.0) * (1.0 - y_at(0.0)) / 2.0,
-        (Edge::Top, Edge::Bottom) => (x_at(1.0) + x_at(0.0)) / 2.0,
-        (Edge::Bottom, Edge::Left) => 1.0 - x_at(0.0) * y_at(0.0) / 2.0,
-        (Edge::Bottom, Edge::Top) => ((1.0 - x_at(0.0)) + (1.0 - x_at(1.0))) / 2.0,
-        // A line through an interior point leaves by two different edges, and the forward ray of a
-        // rightward direction cannot leave by the left edge.
-        _ => unreachable!("impossible exits {forward:?}, {backward:?}"),
-    }
+    // Crossings with the four edge lines, clamped into the pixel (for a line along an edge, or
+    // parallel to one, the unused crossings are infinite or NaN and get clamped or never selected).
+    let s = uy / ux;
+    let r = ux / uy;
+    // max/min rather than clamp: measured branch mispredictions with clamp, and a NaN becomes 0.
+    #[allow(clippy::manual_clamp)]
+    let x_on = |y: f64| (c.x + (y - c.y) * r).max(0.0).min(1.0);
+    #[allow(clippy::manual_clamp)]
+    let y_on = |x: f64| (c.y + (x - c.x) * s).max(0.0).min(1.0);
+    let exits = [
+        Point::new(x_on(0.0), 0.0), // bottom
+        Point::new(1.0, y_on(1.0)), // right
+        Point::new(x_on(1.0), 1.0), // top
+        Point::new(0.0, y_on(0.0)), // left
+    ];
+    let (f_edge, b_edge) = (forward as usize, backward as usize);
+    let (f, b) = (exits[f_edge], exits[b_edge]);
+    // Edge e runs from corner e to corner e + 1 (counter-clockwise); the corners left of the line are
+    // corners f_edge + 1 ..= b_edge (cyclically).
+    let first = PIXEL_CORNERS[(f_edge + 1) % 4];
+    let last = PIXEL_CORNERS[b_edge];
+    let cross = |p: Point, q: Point| p.x * q.y - q.x * p.y;
+    let twice = cross(f, first) + CORNER_CHAIN[f_edge][b_edge] + cross(last, b) + cross(b, f);
+    twice / 2.0
 }
+
+/// `CORNER_CHAIN[f][b]`: the shoelace sum along the pixel's corners from corner `f + 1` to corner `b`
+/// counter-clockwise. With corners (0,0), (1,0), (1,1), (0,1), the only non-zero steps are
+/// (1,0) → (1,1) and (1,1) → (0,1), each 1.
+const CORNER_CHAIN: [[f64; 4]; 4] = {
+    let step = [0.0, 1.0, 1.0, 0.0]; // cross(corner k, corner k + 1)
+    let mut table = [[0.0; 4]; 4];
+    let mut f = 0;
+    while f < 4 {
+        let mut b = 0;
+        while b < 4 {
+            let mut sum = 0.0;
+            let mut k = (f + 1) % 4;
+            while k != b {
+                sum += step[k];
+                k = (k + 1) % 4;
+            }
+            table[f][b] = sum;
+            b += 1;
+        }
+        f += 1;
+    }
+    table
+};
 
 /// The signed area of a simple polygon (positive when counter-clockwise), by the shoelace formula.
 pub fn polygon_area(polygon: &[Point]) -> f64 {

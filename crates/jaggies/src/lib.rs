@@ -12,8 +12,10 @@ pub mod discrepancy;
 pub mod dual;
 pub mod predicates;
 pub mod sample_set;
+pub mod sampling;
+pub mod search;
 pub mod text;
 
-pub use discrepancy::{Algorithm, Discrepancy, Side, Through, Witness};
+pub use discrepancy::{Algorithm, Discrepancy, Evaluator, Side, Through, Witness};
 pub use predicates::{Point, Sign};
 pub use sample_set::{SampleSet, SampleSetError};

@@ -278,6 +278,16 @@ pub fn cmp_lex(a: Point, b: Point) -> Ordering {
     cmp_f64(a.x, b.x).then(cmp_f64(a.y, b.y))
 }
 
+/// A key whose integer order is the lexicographic order of points of the pixel (`x`, then `y`).
+///
+/// Precondition: coordinates are non-negative with no `-0.0` (as [`crate::SampleSet`] guarantees):
+/// the bit patterns of non-negative doubles order like the numbers.
+#[inline]
+pub fn lex_key(p: Point) -> u128 {
+    debug_assert!(p.x.is_sign_positive() && p.y.is_sign_positive(), "lex_key needs non-negative coordinates");
+    (p.x.to_bits() as u128) << 64 | p.y.to_bits() as u128
+}
+
 /// Order of finite doubles (`-0.0 == 0.0`).
 #[inline]
 pub fn cmp_f64(a: f64, b: f64) -> Ordering {

@@ -1,7 +1,7 @@
 //! Sample sets: non-empty multisets of points of the pixel `[0,1]²`, validated on construction, and
 //! their distinct points with multiplicities.
 
-use crate::predicates::{cmp_lex, Point};
+use crate::predicates::{lex_key, Point};
 use std::fmt;
 
 /// A non-empty sequence of points, each with finite coordinates in `[0, 1]`. Duplicates are allowed
@@ -84,7 +84,7 @@ impl SampleSet {
 }
 
 /// The distinct points of a sample set in lexicographic order, each with its multiplicity.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct Distinct {
     pub points: Vec<Point>,
     pub weights: Vec<u32>,
@@ -94,20 +94,31 @@ pub struct Distinct {
 
 impl Distinct {
     pub fn new(points: &[Point]) -> Distinct {
-        let mut sorted: Vec<Point> = points.to_vec();
-        sorted.sort_by(|a, b| cmp_lex(*a, *b));
-        let mut distinct = Distinct { points: Vec::with_capacity(sorted.len()), weights: Vec::new(), n: 0 };
-        for p in sorted {
-            match distinct.points.last() {
-                Some(&last) if last == p => *distinct.weights.last_mut().expect("weights follow points") += 1,
-                _ => {
-                    distinct.points.push(p);
-                    distinct.weights.push(1);
-                }
+        let mut distinct = Distinct { points: Vec::with_capacity(points.len()), weights: Vec::new(), n: 0 };
+        distinct.refill(points);
+        distinct
+    }
+
+    /// Makes `self` the distinct points of `points`, reusing its buffers.
+    pub fn refill(&mut self, points: &[Point]) {
+        self.points.clear();
+        self.points.extend_from_slice(points);
+        // Integer keys order pixel points lexicographically (sample sets hold no -0.0).
+        self.points.sort_unstable_by_key(|&p| lex_key(p));
+        self.weights.clear();
+        let mut kept = 0;
+        for k in 0..self.points.len() {
+            let p = self.points[k];
+            if kept > 0 && self.points[kept - 1] == p {
+                self.weights[kept - 1] += 1;
+            } else {
+                self.points[kept] = p;
+                self.weights.push(1);
+                kept += 1;
             }
         }
-        distinct.n = points.len() as u32;
-        distinct
+        self.points.truncate(kept);
+        self.n = points.len() as u32;
     }
 
     pub fn len(&self) -> usize {

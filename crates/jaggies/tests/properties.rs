@@ -125,3 +125,34 @@ fn no_random_half_plane_beats_the_reported_discrepancy() {
         }
     }
 }
+
+#[test]
+fn the_evaluator_agrees_with_brute_on_ten_thousand_degenerate_sets() {
+    // The Evaluator (the small-set kernel up to 32 distinct points, the sweep above) is the inner
+    // loop of searches: it gets its own run against the oracle, witness included.
+    let mut rng = Rng::new(0x4a41_4747_4945_5304);
+    let mut evaluator = jaggies::Evaluator::new();
+    let mut cases = 0;
+    while cases < 10_200 {
+        for family in FAMILIES {
+            let n = 1 + rng.below(48) as usize;
+            let points = generate(&mut rng, family, n);
+            let s = set(&points);
+            let d = evaluator.evaluate(&s);
+            let reference = brute::discrepancy(&s);
+            if (d.value - reference.value).abs() > 1e-12 {
+                let small = shrink(points.clone(), |p| {
+                    (jaggies::Evaluator::new().evaluate(&set(p)).value - brute::discrepancy(&set(p)).value).abs() > 1e-12
+                });
+                panic!(
+                    "case {cases} ({family:?}, n = {n}): evaluator {} vs brute {}\nshrunk:\n{}",
+                    d.value,
+                    reference.value,
+                    format_points(&small, None)
+                );
+            }
+            assert_witness_attains(&s, &d, &format!("evaluator case {cases} ({family:?})"));
+            cases += 1;
+        }
+    }
+}

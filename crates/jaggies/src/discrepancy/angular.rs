@@ -93,10 +93,10 @@ struct Candidate {
 pub fn discrepancy(set: &SampleSet) -> Discrepancy {
     let d = distinct(set);
     let fractions = fractions(d.n);
-    if d.len() < PARALLEL_MIN_POINTS {
-        return discrepancy_of_distinct(&d, &fractions, &mut Scratch::default());
-    }
     let weights = weights_with_partners(&d);
+    if d.len() < PARALLEL_MIN_POINTS {
+        return discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
+    }
     // Each rayon split sweeps a contiguous range of centres with one running best (which makes the
     // pruning stronger); splits merge in order, ties to the left. The first strict maximum in centre
     // order is what a sequential scan finds too, so the result does not depend on the splitting.
@@ -114,20 +114,27 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
         .finish()
 }
 
-/// Sequential, with caller-provided buffers: the inner loop of searches that evaluate many small sets.
-pub(crate) fn discrepancy_of_distinct(d: &Distinct, fractions: &[f64], scratch: &mut Scratch) -> Discrepancy {
+/// Sequential, with caller-provided buffers (`weights` from [`weights_with_partners`]): the inner
+/// loop of searches that evaluate many small sets.
+pub(crate) fn discrepancy_of_distinct(d: &Distinct, fractions: &[f64], weights: &[u32], scratch: &mut Scratch) -> Discrepancy {
     let mut best = Best::new(fractions);
-    let weights = weights_with_partners(d);
     for i in 0..d.len() {
-        sweep(d, &weights, i, scratch, &mut best);
+        sweep(d, weights, i, scratch, &mut best);
     }
     best.finish()
 }
 
 /// The multiplicities of the distinct points followed by six zeros, the weights of a centre's
 /// partners (entries `m..m + 6`), so that counting needs no branch on the kind of entry.
-fn weights_with_partners(d: &Distinct) -> Vec<u32> {
-    d.weights.iter().copied().chain([0; 6]).collect()
+pub(crate) fn weights_with_partners(d: &Distinct) -> Vec<u32> {
+    let mut weights = Vec::with_capacity(d.len() + 6);
+    fill_weights_with_partners(d, &mut weights);
+    weights
+}
+
+pub(crate) fn fill_weights_with_partners(d: &Distinct, weights: &mut Vec<u32>) {
+    weights.clear();
+    weights.extend(d.weights.iter().copied().chain([0; 6]));
 }
 
 #[inline]
@@ -210,7 +217,7 @@ struct BucketSort {
 
 impl BucketSort {
     /// Below this many entries a comparison sort wins.
-    const MIN_ENTRIES: usize = 32;
+    const MIN_ENTRIES: usize = 8;
 
     fn new(entries: usize, counts: &mut Vec<u32>) -> BucketSort {
         let bits = usize::BITS - (entries.max(2) - 1).leading_zeros(); // 2^bits ≥ entries
@@ -329,13 +336,13 @@ fn make_exact(pencil: &Pencil, order: &mut [u64]) {
 /// 10⁻⁵`, in fact): `|ΔA| ≤ (R²/2)·2·(Δkey + 2)/(2^31 − 1)`. The `1e-12` covers the constructions'
 /// rounding (about `1e-15`) with room to spare.
 #[inline]
-fn area_reach(key_difference: u32, lipschitz: f64) -> f64 {
+pub(crate) fn area_reach(key_difference: u32, lipschitz: f64) -> f64 {
     (key_difference as f64 + 2.0) * (2.0 / 2147483647.0) * lipschitz + 1e-12
 }
 
 /// `R²/2` for the distance `R` from `centre` to the farthest pixel corner, rounded up generously
 /// (it bounds a pruning interval; see [`area_reach`]).
-fn area_lipschitz(centre: Point) -> f64 {
+pub(crate) fn area_lipschitz(centre: Point) -> f64 {
     let dx = centre.x.max(1.0 - centre.x);
     let dy = centre.y.max(1.0 - centre.y);
     (dx * dx + dy * dy) / 2.0 * (1.0 + 1e-9)
@@ -344,19 +351,18 @@ fn area_lipschitz(centre: Point) -> f64 {
 /// The directions from an interior centre to the pixel's corners, as events of the sweep: between
 /// two events, the forward and the backward ray of the rotating line leave the pixel through fixed
 /// edges, so each line's area is a fixed-shape polygon ([`area_left_of_chord`]).
-struct CornerEvents {
+pub(crate) struct CornerEvents {
     centre: Point,
     /// Forward exits: bottom until the direction of corner (1,0), right until (1,1), then top.
     /// Backward exits: top until the folded direction of (0,1), left until (0,0), then bottom.
     thresholds: [[(Point, Sign, u32); 2]; 2],
-    state: [usize; 2],
 }
 
 impl CornerEvents {
     const FORWARD: [Edge; 3] = [Edge::Bottom, Edge::Right, Edge::Top];
     const BACKWARD: [Edge; 3] = [Edge::Top, Edge::Left, Edge::Bottom];
 
-    fn new(centre: Point) -> CornerEvents {
+    pub(crate) fn new(centre: Point) -> CornerEvents {
         let event = |corner: Point| {
             let half = pencil_half(centre, corner);
             (corner, half, pencil_key(centre, corner, half))
@@ -367,30 +373,29 @@ impl CornerEvents {
                 [event(Point::new(1.0, 0.0)), event(Point::new(1.0, 1.0))],
                 [event(Point::new(0.0, 1.0)), event(Point::new(0.0, 0.0))],
             ],
-            state: [0, 0],
         }
     }
 
-    /// The exit edges of the line through the centre and `q` (lexicographically after it, with key
-    /// `key`). Calls come in increasing direction, so the states only advance.
+    /// The exit edges of the line through the centre and `q` (on the side `q_half` of it, with key
+    /// `key`): how many corner directions of each kind its direction is past, decided by the keys
+    /// where they are two units apart and exactly otherwise.
     #[inline]
-    fn exits(&mut self, q: Point, key: u32) -> (Edge, Edge) {
-        for side in 0..2 {
-            while self.state[side] < 2 {
-                let (corner, half, corner_key) = self.thresholds[side][self.state[side]];
-                let past = match cmp_pencil_keys(key, corner_key) {
-                    Some(order) => order == Ordering::Greater,
-                    None => {
-                        cmp_pencil_direction(self.centre, q, Sign::Positive, corner, half) == Ordering::Greater
-                    }
+    pub(crate) fn exits(&self, q: Point, q_half: Sign, key: u32) -> (Edge, Edge) {
+        let mut passed = [0usize; 2];
+        for (side, count) in passed.iter_mut().enumerate() {
+            for &(corner, half, corner_key) in &self.thresholds[side] {
+                // cmp_pencil_keys, spelled out: keys two units apart decide.
+                let past = if key >= corner_key.saturating_add(2) {
+                    true
+                } else if key.saturating_add(2) <= corner_key {
+                    false
+                } else {
+                    cmp_pencil_direction(self.centre, q, q_half, corner, half) == Ordering::Greater
                 };
-                if !past {
-                    break;
-                }
-                self.state[side] += 1;
+                *count += past as usize;
             }
         }
-        (CornerEvents::FORWARD[self.state[0]], CornerEvents::BACKWARD[self.state[1]])
+        (CornerEvents::FORWARD[passed[0]], CornerEvents::BACKWARD[passed[1]])
     }
 }
 
@@ -491,26 +496,24 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
     // Pass 2: evaluate.
     // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
     let interior = centre.x > 0.0 && centre.x < 1.0 && centre.y > 0.0 && centre.y < 1.0;
-    let mut corners = CornerEvents::new(centre);
+    let corners = CornerEvents::new(centre);
     // The last area constructed at this centre and its line's key, for pruning.
     let mut last_area: Option<(f64, u32)> = None;
     let lipschitz = area_lipschitz(centre);
 
     for c in &candidates[..count] {
         let j = index_of(c.entry);
-        if j >= m {
-            let b = pencil.point(c.entry);
-            if half_of(c.entry) == Sign::Positive {
-                best.offer(centre, b, [Through::Sample, Through::Boundary], c.left, centre_weight);
-            } else {
-                best.offer(b, centre, [Through::Boundary, Through::Sample], c.left, centre_weight);
-            }
-            continue;
-        }
-        let q = d.points[j];
-        let kinds = [Through::Sample, Through::Sample];
+        let q = pencil.point(c.entry);
+        // The line runs from the centre towards the lexicographically later point.
+        let (from, to, kinds) = if j < m {
+            (centre, q, [Through::Sample, Through::Sample])
+        } else if half_of(c.entry) == Sign::Positive {
+            (centre, q, [Through::Sample, Through::Boundary])
+        } else {
+            (q, centre, [Through::Boundary, Through::Sample])
+        };
         if !interior {
-            best.offer(centre, q, kinds, c.left, c.on);
+            best.offer(from, to, kinds, c.left, c.on);
             continue;
         }
         let key = key_of(c.entry);
@@ -519,9 +522,10 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
             best.cannot_improve(c.left, c.on, area - reach, area + reach)
         });
         if !prunable {
-            let (forward, backward) = corners.exits(q, key);
-            let area = area_left_of_chord(centre, (q.x - centre.x, q.y - centre.y), forward, backward);
-            best.offer_with_area(centre, q, kinds, c.left, c.on, area);
+            // Directed towards the later point: its direction is the folded one, `u.0 ≥ 0`.
+            let (forward, backward) = corners.exits(q, half_of(c.entry), key);
+            let area = area_left_of_chord(centre, (to.x - from.x, to.y - from.y), forward, backward);
+            best.offer_with_area(from, to, kinds, c.left, c.on, area);
             last_area = Some((area, key));
         }
     }
@@ -573,8 +577,10 @@ mod tests {
             let set = generated(seed, 1 + (seed as usize * 7) % 120);
             let d = distinct(&set);
             let fractions = fractions(d.n);
-            let pruned = discrepancy_of_distinct(&d, &fractions, &mut Scratch::default());
-            let full = discrepancy_of_distinct(&d, &fractions, &mut Scratch { no_pruning: true, ..Scratch::default() });
+            let weights = weights_with_partners(&d);
+            let pruned = discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
+            let full =
+                discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch { no_pruning: true, ..Scratch::default() });
             assert_eq!(pruned, full, "seed {seed}");
         }
     }
@@ -587,7 +593,8 @@ mod tests {
         for seed in 0..40u64 {
             let set = generated(seed, PARALLEL_MIN_POINTS + (seed as usize * 13) % 200);
             let d = distinct(&set);
-            let sequential = discrepancy_of_distinct(&d, &fractions(d.n), &mut Scratch::default());
+            let sequential =
+                discrepancy_of_distinct(&d, &fractions(d.n), &weights_with_partners(&d), &mut Scratch::default());
             for pool in [&one, &two, &three] {
                 assert_eq!(pool.install(|| discrepancy(&set)), sequential, "seed {seed}");
             }

@@ -33,6 +33,7 @@ pub mod angular;
 pub mod arrangement;
 pub mod brute;
 pub mod check;
+pub mod small;
 
 use crate::construct::area_left_of;
 use crate::predicates::Point;
@@ -267,6 +268,46 @@ impl<'a> Best<'a> {
     pub(crate) fn finish(self) -> Discrepancy {
         let witness = self.witness.expect("every sample set has at least one candidate line");
         Discrepancy { value: self.value, n: self.n, witness }
+    }
+}
+
+/// Exact evaluations of many sets, one after another, without allocating: the inner loop of
+/// searches and optimisers. Small sets go through [`small`], larger ones through the sequential
+/// [`angular`] sweep (a search runs many evaluators in parallel, one per thread, rather than one
+/// evaluation on many threads).
+#[derive(Default)]
+pub struct Evaluator {
+    distinct: Distinct,
+    fractions: Vec<f64>,
+    weights: Vec<u32>,
+    scratch: angular::Scratch,
+    small: small::SmallScratch,
+}
+
+impl Evaluator {
+    pub fn new() -> Evaluator {
+        Evaluator::default()
+    }
+
+    /// The exact half-plane discrepancy of `set`.
+    pub fn evaluate(&mut self, set: &SampleSet) -> Discrepancy {
+        self.evaluate_points(set.points())
+    }
+
+    /// As [`Evaluator::evaluate`], for points already known to be a valid sample set (non-empty,
+    /// finite, in `[0, 1]`, no `-0.0`), as a generator or an optimiser produces them.
+    pub fn evaluate_points(&mut self, points: &[Point]) -> Discrepancy {
+        debug_assert!(SampleSet::new(points.to_vec()).map(|s| s.points() == points).unwrap_or(false));
+        self.distinct.refill(points);
+        let n = self.distinct.n;
+        if self.fractions.len() != n as usize + 1 {
+            self.fractions = fractions(n);
+        }
+        if self.distinct.len() <= small::SMALL_MAX_POINTS {
+            return small::discrepancy(&self.distinct, &self.fractions, &mut self.small);
+        }
+        angular::fill_weights_with_partners(&self.distinct, &mut self.weights);
+        angular::discrepancy_of_distinct(&self.distinct, &self.fractions, &self.weights, &mut self.scratch)
     }
 }
 
