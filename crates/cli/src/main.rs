@@ -7,6 +7,7 @@ mod error;
 mod figures;
 mod input;
 mod output;
+mod progress;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -27,6 +28,16 @@ enum Command {
     Discrepancy(commands::discrepancy::Args),
     /// The dual line arrangement of a sample set: counts, levels, and a picture.
     Arrangement(commands::arrangement::Args),
+    /// Print a sample pattern.
+    Sample(commands::sample::Args),
+    /// The best of K candidate patterns, by exact discrepancy.
+    Search(commands::search::SearchArgs),
+    /// Improve a pattern by simulated annealing on its exact discrepancy.
+    Optimize(commands::search::OptimizeArgs),
+    /// Compare every pattern, best-of-K and optimised sets: tables and a log-log plot.
+    Compare(commands::compare::Args),
+    /// Draw a pattern in the pixel with its worst half-plane.
+    Plot(commands::plot::Args),
 }
 
 fn run(cli: Cli) -> error::Result<()> {
@@ -42,6 +53,11 @@ fn run(cli: Cli) -> error::Result<()> {
     match cli.command {
         Command::Discrepancy(args) => commands::discrepancy::run(&args),
         Command::Arrangement(args) => commands::arrangement::run(&args),
+        Command::Sample(args) => commands::sample::run(&args),
+        Command::Search(args) => commands::search::run_search(&args),
+        Command::Optimize(args) => commands::search::run_optimize(&args),
+        Command::Compare(args) => commands::compare::run(&args),
+        Command::Plot(args) => commands::plot::run(&args),
     }
 }
 

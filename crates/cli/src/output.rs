@@ -43,6 +43,10 @@ pub fn point_json(p: Point) -> Value {
     json!([p.x, p.y])
 }
 
+pub fn points_json(points: &[Point]) -> Value {
+    Value::Array(points.iter().map(|&p| point_json(p)).collect())
+}
+
 /// The witness of a discrepancy as JSON: the two exact points of its line, which side, open or
 /// closed, the area and the count.
 pub fn witness_json(d: &Discrepancy) -> Value {

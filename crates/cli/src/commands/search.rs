@@ -1,0 +1,129 @@
+//! `jaggies search` (best of K by exact discrepancy) and `jaggies optimize`.
+
+use crate::commands::sample::{check_n, parse_kind};
+use crate::error::{input, Result};
+use crate::input::read_sample_set;
+use crate::output::{points_json, witness_json, write_atomically};
+use crate::progress;
+use jaggies::sampling::{generate, Kind};
+use jaggies::search::{best_of, optimize, Found};
+use jaggies::text::{format_points, format_significant};
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(clap::Args, Debug)]
+pub struct SearchArgs {
+    /// The pattern to draw candidates from.
+    #[arg(long, value_parser = parse_kind)]
+    pub kind: Kind,
+    /// Number of points.
+    #[arg(short, long)]
+    pub n: usize,
+    /// Number of candidate sets; each is evaluated exactly.
+    #[arg(long)]
+    pub candidates: usize,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Write the best set to this file (atomically).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print a JSON object with the discrepancy, the points and the witness.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct OptimizeArgs {
+    /// Number of points (with --kind), or a check on --start.
+    #[arg(short, long)]
+    pub n: Option<usize>,
+    /// Start from this set.
+    #[arg(long, conflicts_with = "kind")]
+    pub start: Option<PathBuf>,
+    /// Start from a set of this pattern (drawn with --seed).
+    #[arg(long, value_parser = parse_kind)]
+    pub kind: Option<Kind>,
+    /// Exact evaluations to spend.
+    #[arg(long)]
+    pub evaluations: usize,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Write the optimised set to this file (atomically).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print a JSON object with the discrepancy, the points and the witness.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn report(found: &Found, what: &str, extra: serde_json::Value, json_output: bool, out: Option<&PathBuf>, seconds: f64) -> Result<()> {
+    if let Some(path) = out {
+        let comment = format!("{what}: exact half-plane discrepancy {}", format_significant(found.discrepancy.value, 17));
+        write_atomically(path, format_points(&found.points, Some(&comment)).as_bytes())?;
+    }
+    if json_output {
+        let mut object = json!({
+            "n": found.points.len(),
+            "discrepancy": found.discrepancy.value,
+            "evaluations": found.evaluations,
+            "points": points_json(&found.points),
+            "witness": witness_json(&found.discrepancy),
+            "seconds": seconds,
+        });
+        if let (Some(o), Some(e)) = (object.as_object_mut(), extra.as_object()) {
+            o.extend(e.clone());
+        }
+        println!("{}", serde_json::to_string_pretty(&object).expect("JSON of numbers"));
+    } else {
+        println!("{}", format_significant(found.discrepancy.value, 17));
+    }
+    Ok(())
+}
+
+pub fn run_search(args: &SearchArgs) -> Result<()> {
+    check_n(args.n)?;
+    if args.candidates == 0 {
+        return Err(input("--candidates: at least one candidate"));
+    }
+    let start = Instant::now();
+    let bar = progress::bar(args.candidates as u64, &format!("best of {} {} sets", args.candidates, args.kind));
+    let found = best_of(args.kind, args.n, args.candidates, args.seed, &|k| bar.inc(k as u64));
+    bar.finish_and_clear();
+    let what = format!("best of {} {} sets of {} points, seed {}", args.candidates, args.kind, args.n, args.seed);
+    let extra = json!({ "kind": args.kind.name(), "candidates": args.candidates, "seed": args.seed });
+    report(&found, &what, extra, args.json, args.out.as_ref(), start.elapsed().as_secs_f64())
+}
+
+pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
+    if args.evaluations == 0 {
+        return Err(input("--evaluations: at least one evaluation"));
+    }
+    let (start_points, origin) = match (&args.start, args.kind) {
+        (Some(path), _) => {
+            let set = read_sample_set(Some(path))?;
+            if let Some(n) = args.n {
+                if n != set.len() {
+                    return Err(input(format!("-n {n}, but {} holds {} points", path.display(), set.len())));
+                }
+            }
+            if set.points().iter().any(|p| p.x >= 1.0 || p.y >= 1.0) {
+                return Err(input(format!("{}: the optimiser keeps points in [0, 1); move points off x = 1 and y = 1", path.display())));
+            }
+            (set.into_points(), path.display().to_string())
+        }
+        (None, Some(kind)) => {
+            let n = args.n.ok_or_else(|| input("-n is needed with --kind"))?;
+            check_n(n)?;
+            (generate(kind, n, args.seed), format!("{kind}"))
+        }
+        (None, None) => return Err(input("give a start: --start FILE or --kind KIND")),
+    };
+    let start = Instant::now();
+    let bar = progress::bar(args.evaluations as u64, "optimising");
+    let found = optimize(&start_points, args.evaluations, args.seed, &|k| bar.inc(k as u64));
+    bar.finish_and_clear();
+    let what = format!("optimised from {origin} with {} evaluations, seed {}", args.evaluations, args.seed);
+    let extra = json!({ "start": origin, "seed": args.seed });
+    report(&found, &what, extra, args.json, args.out.as_ref(), start.elapsed().as_secs_f64())
+}

@@ -1,0 +1,100 @@
+//! One drawing interface for both outputs: each figure is written once, against [`Painter`], and
+//! rendered as SVG ([`super::svg::Svg`]) or PNG ([`jaggies_raster::Canvas`]).
+
+use super::svg::Svg;
+use jaggies_raster::{Canvas, Rgb};
+
+/// Text anchoring.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Anchor {
+    Start,
+    Middle,
+    End,
+}
+
+pub trait Painter {
+    fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: Rgb);
+    fn frame(&mut self, x: f64, y: f64, w: f64, h: f64, stroke: Rgb, width: f64);
+    fn polygon(&mut self, points: &[(f64, f64)], fill: Rgb, opacity: f64);
+    fn line(&mut self, a: (f64, f64), b: (f64, f64), stroke: Rgb, width: f64, dashed: bool);
+    fn disc(&mut self, c: (f64, f64), r: f64, fill: Rgb);
+    /// Text whose baseline-ish middle is at `at.1`; `size` is the height in pixels.
+    fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, colour: Rgb, text: &str);
+}
+
+pub fn css(c: Rgb) -> String {
+    format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
+}
+
+impl Painter for Svg {
+    fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: Rgb) {
+        Svg::rect(self, x, y, w, h, &css(fill), "none", 0.0);
+    }
+    fn frame(&mut self, x: f64, y: f64, w: f64, h: f64, stroke: Rgb, width: f64) {
+        Svg::rect(self, x, y, w, h, "none", &css(stroke), width);
+    }
+    fn polygon(&mut self, points: &[(f64, f64)], fill: Rgb, opacity: f64) {
+        let list: Vec<String> = points.iter().map(|(x, y)| format!("{x:.2},{y:.2}")).collect();
+        self.raw(&format!(
+            r#"<polygon points="{}" fill="{}" fill-opacity="{opacity}" stroke="none"/>"#,
+            list.join(" "),
+            css(fill)
+        ));
+    }
+    fn line(&mut self, a: (f64, f64), b: (f64, f64), stroke: Rgb, width: f64, dashed: bool) {
+        let extra = if dashed { r#"stroke-dasharray="6,4""# } else { "" };
+        Svg::line(self, a, b, &css(stroke), width, extra);
+    }
+    fn disc(&mut self, c: (f64, f64), r: f64, fill: Rgb) {
+        Svg::circle(self, c, r, &css(fill), "none");
+    }
+    fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, colour: Rgb, text: &str) {
+        let anchor = match anchor {
+            Anchor::Start => "start",
+            Anchor::Middle => "middle",
+            Anchor::End => "end",
+        };
+        self.raw(&format!(
+            r#"<text x="{:.2}" y="{:.2}" font-family="sans-serif" font-size="{size}" text-anchor="{anchor}" fill="{}" dominant-baseline="middle">{}</text>"#,
+            at.0,
+            at.1,
+            css(colour),
+            text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+        ));
+    }
+}
+
+impl Painter for Canvas {
+    fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: Rgb) {
+        self.fill_rect(x, y, w, h, fill);
+    }
+    fn frame(&mut self, x: f64, y: f64, w: f64, h: f64, stroke: Rgb, width: f64) {
+        for (a, b) in [((x, y), (x + w, y)), ((x + w, y), (x + w, y + h)), ((x + w, y + h), (x, y + h)), ((x, y + h), (x, y))] {
+            Canvas::line(self, a, b, width, stroke);
+        }
+    }
+    fn polygon(&mut self, points: &[(f64, f64)], fill: Rgb, opacity: f64) {
+        Canvas::polygon(self, points, fill, opacity);
+    }
+    fn line(&mut self, a: (f64, f64), b: (f64, f64), stroke: Rgb, width: f64, dashed: bool) {
+        if dashed {
+            self.dashed_line(a, b, width, 6.0, stroke);
+        } else {
+            Canvas::line(self, a, b, width, stroke);
+        }
+    }
+    fn disc(&mut self, c: (f64, f64), r: f64, fill: Rgb) {
+        Canvas::disc(self, c, r, fill);
+    }
+    fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, colour: Rgb, text: &str) {
+        // The bitmap font is 8 × 8: whole multiples only, doubled from 18 pixels up.
+        let scale = ((size / 9.0).floor() as usize).max(1);
+        let width = Canvas::text_width(text, scale) as f64;
+        let x = match anchor {
+            Anchor::Start => at.0,
+            Anchor::Middle => at.0 - width / 2.0,
+            Anchor::End => at.0 - width,
+        };
+        Canvas::text(self, x.round() as i64, (at.1 - 4.0 * scale as f64).round() as i64, scale, colour, text);
+    }
+}
