@@ -38,6 +38,10 @@ enum Command {
     Compare(commands::compare::Args),
     /// Draw a pattern in the pixel with its worst half-plane.
     Plot(commands::plot::Args),
+    /// Render a scene with any sample pattern.
+    Render(commands::render::Args),
+    /// The main job: scenes rendered with every kind of pattern, images, errors and a report.
+    Demo(commands::demo::Args),
 }
 
 fn run(cli: Cli) -> error::Result<()> {
@@ -58,6 +62,8 @@ fn run(cli: Cli) -> error::Result<()> {
         Command::Optimize(args) => commands::search::run_optimize(&args),
         Command::Compare(args) => commands::compare::run(&args),
         Command::Plot(args) => commands::plot::run(&args),
+        Command::Render(args) => commands::render::run(&args),
+        Command::Demo(args) => commands::demo::run(&args),
     }
 }
 

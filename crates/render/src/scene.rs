@@ -1,0 +1,419 @@
+//! Scenes: objects (a shape and a material), lights, a camera, a background; the three built-in
+//! scenes; and the TOML scene format.
+//!
+//! # The TOML format
+//!
+//! ```toml
+//! background = [0.02, 0.02, 0.05]     # linear RGB, default black
+//! ambient = 0.05                       # added to Lambert surfaces' lighting, default 0
+//!
+//! [camera]
+//! kind = "perspective"                 # "perspective", "orthographic" or "pixels"
+//! eye = [0, 1.5, 5]
+//! target = [0, 0.5, 0]
+//! up = [0, 1, 0]                       # default [0, 1, 0]
+//! fov = 40                             # perspective: vertical field of view in degrees
+//! # height = 3                         # orthographic: world units the image spans vertically
+//!
+//! [[lights]]
+//! kind = "point"                       # or "directional", with direction = [..] instead
+//! position = [3, 5, 4]
+//! intensity = [30, 30, 30]
+//!
+//! [[objects]]
+//! shape = "sphere"                     # "sphere", "plane", "triangle", "polygon"
+//! center = [0, 0.5, 0]
+//! radius = 0.5
+//! material = "lambert"                 # or "constant" (unlit)
+//! color = [0.8, 0.2, 0.2]              # or: checker = { a = [..], b = [..], size = 1 },
+//!                                      #     or: halfplane = { a = 1, b = 0, c = 0.5 }
+//! ```
+//!
+//! Planes take `point` and `normal`; triangles `a`, `b`, `c`; polygons `vertices` (three or more,
+//! in one plane). Unknown keys are errors, and so are impossible values (a negative radius, a zero
+//! normal), named by their place in the file: `objects[2].radius`.
+
+use crate::camera::Camera;
+use crate::material::{CheckerAxes, Light, Material, Texture};
+use crate::math::Vec3;
+use crate::shape::Shape;
+use serde::Deserialize;
+use std::fmt;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    pub shape: Shape,
+    pub material: Material,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub camera: Camera,
+    pub objects: Vec<Object>,
+    pub lights: Vec<Light>,
+    pub background: Vec3,
+    pub ambient: f64,
+}
+
+/// The edge of the half-plane scene: white where `a·x + b·y ≤ c` (pixel units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edge {
+    pub a: f64,
+    pub b: f64,
+    pub c: f64,
+}
+
+impl Edge {
+    /// The default: through the centre of a `width × height` image, 10 degrees from vertical.
+    pub fn default_for(width: usize, height: usize) -> Edge {
+        let angle = 10f64.to_radians();
+        // Direction (sin, cos) along the edge; normal (cos, −sin).
+        let (a, b) = (angle.cos(), -angle.sin());
+        Edge { a, b, c: a * width as f64 / 2.0 + b * height as f64 / 2.0 }
+    }
+}
+
+impl Scene {
+    /// White (linear 1.0) where `a·x + b·y ≤ c`, black elsewhere, in pixel units: the seed's
+    /// rendered half-plane.
+    pub fn halfplane(edge: Edge) -> Scene {
+        Scene {
+            camera: Camera::Pixels,
+            objects: vec![Object {
+                shape: Shape::Plane { point: Vec3::ZERO, normal: Vec3::new(0.0, 0.0, -1.0) },
+                material: Material::Constant(Texture::HalfPlane {
+                    a: edge.a,
+                    b: edge.b,
+                    c: edge.c,
+                    inside: Vec3::ONE,
+                    outside: Vec3::ZERO,
+                }),
+            }],
+            lights: Vec::new(),
+            background: Vec3::ZERO,
+            ambient: 0.0,
+        }
+    }
+
+    /// An infinite checkered plane receding to the horizon under a low camera: the classic
+    /// aliasing test (unlit, so every edge is a hard black/white step).
+    pub fn checkerboard() -> Scene {
+        Scene {
+            camera: Camera::Perspective {
+                eye: Vec3::new(0.0, 1.0, 0.0),
+                target: Vec3::new(0.0, 0.55, -4.0),
+                up: Vec3::new(0.0, 1.0, 0.0),
+                fov_y: 50.0,
+            },
+            objects: vec![Object {
+                shape: Shape::Plane { point: Vec3::ZERO, normal: Vec3::new(0.0, 1.0, 0.0) },
+                material: Material::Constant(Texture::Checker {
+                    a: Vec3::ONE,
+                    b: Vec3::ZERO,
+                    size: 0.5,
+                    axes: CheckerAxes::XZ,
+                }),
+            }],
+            lights: Vec::new(),
+            background: Vec3::new(0.5, 0.6, 0.8),
+            ambient: 0.0,
+        }
+    }
+
+    /// A few spheres on a checkered floor under a point light, with hard shadows.
+    pub fn spheres() -> Scene {
+        let lambert = |c: Vec3| Material::Lambert(Texture::Solid(c));
+        let sphere = |x: f64, y: f64, z: f64, r: f64, c: Vec3| Object {
+            shape: Shape::Sphere { center: Vec3::new(x, y, z), radius: r },
+            material: lambert(c),
+        };
+        Scene {
+            camera: Camera::Perspective {
+                eye: Vec3::new(0.0, 1.6, 4.5),
+                target: Vec3::new(0.0, 0.6, 0.0),
+                up: Vec3::new(0.0, 1.0, 0.0),
+                fov_y: 40.0,
+            },
+            objects: vec![
+                Object {
+                    shape: Shape::Plane { point: Vec3::ZERO, normal: Vec3::new(0.0, 1.0, 0.0) },
+                    material: Material::Lambert(Texture::Checker {
+                        a: Vec3::new(0.85, 0.85, 0.85),
+                        b: Vec3::new(0.15, 0.15, 0.15),
+                        size: 0.5,
+                        axes: CheckerAxes::XZ,
+                    }),
+                },
+                sphere(-1.1, 0.6, 0.0, 0.6, Vec3::new(0.8, 0.25, 0.2)),
+                sphere(0.3, 0.45, 0.6, 0.45, Vec3::new(0.2, 0.6, 0.85)),
+                sphere(1.25, 0.75, -0.6, 0.75, Vec3::new(0.9, 0.8, 0.3)),
+                sphere(-0.2, 0.25, 1.5, 0.25, Vec3::new(0.3, 0.8, 0.35)),
+            ],
+            lights: vec![Light::Point { position: Vec3::new(-2.5, 4.5, 3.0), intensity: Vec3::new(28.0, 27.0, 25.0) }],
+            background: Vec3::new(0.35, 0.45, 0.65),
+            ambient: 0.08,
+        }
+    }
+
+    /// A scene from the TOML format (see the module documentation).
+    pub fn from_toml(text: &str) -> Result<Scene, SceneError> {
+        let file: SceneFile = toml::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
+        file.build()
+    }
+}
+
+/// Why a scene file is not a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SceneError {
+    /// TOML syntax, an unknown key, a missing key or a wrong type (the message has line and column).
+    Syntax(String),
+    /// A value that does not make a scene, with the field it is in.
+    Invalid { field: String, message: String },
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SceneError::Syntax(m) => write!(f, "{}", m.trim_end()),
+            SceneError::Invalid { field, message } => write!(f, "{field}: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SceneFile {
+    camera: CameraFile,
+    #[serde(default)]
+    background: Option<Vec3>,
+    #[serde(default)]
+    ambient: Option<f64>,
+    #[serde(default)]
+    lights: Vec<LightFile>,
+    #[serde(default)]
+    objects: Vec<ObjectFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CameraFile {
+    kind: String,
+    eye: Option<Vec3>,
+    target: Option<Vec3>,
+    up: Option<Vec3>,
+    fov: Option<f64>,
+    height: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LightFile {
+    kind: String,
+    position: Option<Vec3>,
+    direction: Option<Vec3>,
+    intensity: Vec3,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CheckerFile {
+    a: Vec3,
+    b: Vec3,
+    size: f64,
+    #[serde(default)]
+    axes: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HalfPlaneFile {
+    a: f64,
+    b: f64,
+    c: f64,
+    #[serde(default)]
+    inside: Option<Vec3>,
+    #[serde(default)]
+    outside: Option<Vec3>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ObjectFile {
+    shape: String,
+    material: String,
+    color: Option<Vec3>,
+    checker: Option<CheckerFile>,
+    halfplane: Option<HalfPlaneFile>,
+    center: Option<Vec3>,
+    radius: Option<f64>,
+    point: Option<Vec3>,
+    normal: Option<Vec3>,
+    a: Option<Vec3>,
+    b: Option<Vec3>,
+    c: Option<Vec3>,
+    vertices: Option<Vec<Vec3>>,
+}
+
+fn invalid(field: impl Into<String>, message: impl Into<String>) -> SceneError {
+    SceneError::Invalid { field: field.into(), message: message.into() }
+}
+
+fn need<T>(value: Option<T>, field: String) -> Result<T, SceneError> {
+    value.ok_or_else(|| invalid(field, "missing"))
+}
+
+fn finite(v: Vec3) -> bool {
+    v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
+}
+
+fn nonzero(v: Vec3, field: String) -> Result<Vec3, SceneError> {
+    if !finite(v) || v.length() == 0.0 {
+        return Err(invalid(field, "must be a finite, non-zero vector"));
+    }
+    Ok(v)
+}
+
+fn colour(v: Vec3, field: String) -> Result<Vec3, SceneError> {
+    if !finite(v) || v.x < 0.0 || v.y < 0.0 || v.z < 0.0 {
+        return Err(invalid(field, "a colour is three finite, non-negative numbers"));
+    }
+    Ok(v)
+}
+
+fn point(v: Option<Vec3>, field: String) -> Result<Vec3, SceneError> {
+    let v = need(v, field.clone())?;
+    if !finite(v) {
+        return Err(invalid(field, "must be finite"));
+    }
+    Ok(v)
+}
+
+impl SceneFile {
+    fn build(self) -> Result<Scene, SceneError> {
+        let c = &self.camera;
+        let up = nonzero(c.up.unwrap_or(Vec3::new(0.0, 1.0, 0.0)), "camera.up".into())?;
+        let camera = match c.kind.as_str() {
+            "pixels" => Camera::Pixels,
+            "perspective" | "orthographic" => {
+                let eye = point(c.eye, "camera.eye".into())?;
+                let target = point(c.target, "camera.target".into())?;
+                if (target - eye).length() == 0.0 {
+                    return Err(invalid("camera.target", "must differ from camera.eye"));
+                }
+                if (target - eye).normalized().cross(up.normalized()).length() < 1e-9 {
+                    return Err(invalid("camera.up", "must not be parallel to the viewing direction"));
+                }
+                if c.kind == "perspective" {
+                    let fov_y = need(c.fov, "camera.fov".into())?;
+                    if !(fov_y > 0.0 && fov_y < 180.0) {
+                        return Err(invalid("camera.fov", "degrees, between 0 and 180"));
+                    }
+                    Camera::Perspective { eye, target, up, fov_y }
+                } else {
+                    let height = need(c.height, "camera.height".into())?;
+                    if !(height > 0.0 && height.is_finite()) {
+                        return Err(invalid("camera.height", "must be positive"));
+                    }
+                    Camera::Orthographic { eye, target, up, height }
+                }
+            }
+            other => return Err(invalid("camera.kind", format!("'{other}' (expected perspective, orthographic or pixels)"))),
+        };
+        let mut lights = Vec::new();
+        for (k, l) in self.lights.into_iter().enumerate() {
+            let f = |name: &str| format!("lights[{k}].{name}");
+            let intensity = colour(l.intensity, f("intensity"))?;
+            lights.push(match l.kind.as_str() {
+                "point" => Light::Point { position: point(l.position, f("position"))?, intensity },
+                "directional" => {
+                    Light::Directional { direction: nonzero(need(l.direction, f("direction"))?, f("direction"))?.normalized(), intensity }
+                }
+                other => return Err(invalid(f("kind"), format!("'{other}' (expected point or directional)"))),
+            });
+        }
+        let mut objects = Vec::new();
+        for (k, o) in self.objects.into_iter().enumerate() {
+            let f = |name: &str| format!("objects[{k}].{name}");
+            let texture = match (o.color, o.checker, o.halfplane) {
+                (Some(c), None, None) => Texture::Solid(colour(c, f("color"))?),
+                (None, Some(ch), None) => {
+                    if !(ch.size > 0.0 && ch.size.is_finite()) {
+                        return Err(invalid(f("checker.size"), "must be positive"));
+                    }
+                    let axes = match ch.axes.as_deref() {
+                        None | Some("xz") => CheckerAxes::XZ,
+                        Some("xy") => CheckerAxes::XY,
+                        Some(other) => return Err(invalid(f("checker.axes"), format!("'{other}' (expected xz or xy)"))),
+                    };
+                    Texture::Checker { a: colour(ch.a, f("checker.a"))?, b: colour(ch.b, f("checker.b"))?, size: ch.size, axes }
+                }
+                (None, None, Some(h)) => {
+                    if !(h.a.is_finite() && h.b.is_finite() && h.c.is_finite()) || (h.a == 0.0 && h.b == 0.0) {
+                        return Err(invalid(f("halfplane"), "a, b, c finite with a, b not both zero"));
+                    }
+                    Texture::HalfPlane {
+                        a: h.a,
+                        b: h.b,
+                        c: h.c,
+                        inside: colour(h.inside.unwrap_or(Vec3::ONE), f("halfplane.inside"))?,
+                        outside: colour(h.outside.unwrap_or(Vec3::ZERO), f("halfplane.outside"))?,
+                    }
+                }
+                (None, None, None) => return Err(invalid(f("color"), "missing (or give checker or halfplane)")),
+                _ => return Err(invalid(f("color"), "give one of color, checker and halfplane")),
+            };
+            let material = match o.material.as_str() {
+                "constant" => Material::Constant(texture),
+                "lambert" => Material::Lambert(texture),
+                other => return Err(invalid(f("material"), format!("'{other}' (expected constant or lambert)"))),
+            };
+            let shape = match o.shape.as_str() {
+                "sphere" => {
+                    let radius = need(o.radius, f("radius"))?;
+                    if !(radius > 0.0 && radius.is_finite()) {
+                        return Err(invalid(f("radius"), "must be positive"));
+                    }
+                    Shape::Sphere { center: point(o.center, f("center"))?, radius }
+                }
+                "plane" => Shape::Plane {
+                    point: point(o.point, f("point"))?,
+                    normal: nonzero(need(o.normal, f("normal"))?, f("normal"))?.normalized(),
+                },
+                "triangle" => {
+                    let (a, b, c) = (point(o.a, f("a"))?, point(o.b, f("b"))?, point(o.c, f("c"))?);
+                    if (b - a).cross(c - a).length() == 0.0 {
+                        return Err(invalid(f("c"), "the three corners are collinear"));
+                    }
+                    Shape::Triangle { a, b, c }
+                }
+                "polygon" => {
+                    let vertices = need(o.vertices, f("vertices"))?;
+                    if vertices.len() < 3 || vertices.iter().any(|&v| !finite(v)) {
+                        return Err(invalid(f("vertices"), "at least three finite vertices"));
+                    }
+                    let shape = Shape::polygon(vertices);
+                    if let Shape::Polygon { vertices, normal } = &shape {
+                        if !finite(*normal) {
+                            return Err(invalid(f("vertices"), "the polygon has no area"));
+                        }
+                        let size = vertices.iter().map(|v| v.length()).fold(1.0, f64::max);
+                        if vertices.iter().any(|&v| (v - vertices[0]).dot(*normal).abs() > 1e-9 * size) {
+                            return Err(invalid(f("vertices"), "the vertices are not in one plane"));
+                        }
+                    }
+                    shape
+                }
+                other => return Err(invalid(f("shape"), format!("'{other}' (expected sphere, plane, triangle or polygon)"))),
+            };
+            objects.push(Object { shape, material });
+        }
+        let background = colour(self.background.unwrap_or(Vec3::ZERO), "background".into())?;
+        let ambient = self.ambient.unwrap_or(0.0);
+        if !(ambient >= 0.0 && ambient.is_finite()) {
+            return Err(invalid("ambient", "must be a non-negative number"));
+        }
+        Ok(Scene { camera, objects, lights, background, ambient })
+    }
+}
