@@ -4,19 +4,12 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use jaggies::discrepancy::{angular, brute};
+use jaggies::sampling::{generate, Kind};
 use jaggies::{Point, SampleSet};
 use std::time::Duration;
 
 fn random_set(n: usize, seed: u64) -> SampleSet {
-    let mut s = seed;
-    let mut next = move || {
-        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = s;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
-    SampleSet::new((0..n).map(|_| Point::new(next(), next())).collect()).unwrap()
+    SampleSet::new(generate(Kind::Random, n, seed)).unwrap()
 }
 
 fn bench(c: &mut Criterion) {

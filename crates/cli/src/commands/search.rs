@@ -12,6 +12,19 @@ use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
 
+/// The seed and the outputs, shared by search and optimize.
+#[derive(clap::Args, Debug)]
+pub struct RunArgs {
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Write the resulting set to this file (atomically).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print a JSON object with the discrepancy, the points and the witness.
+    #[arg(long)]
+    pub json: bool,
+}
+
 #[derive(clap::Args, Debug)]
 pub struct SearchArgs {
     /// The pattern to draw candidates from.
@@ -23,14 +36,8 @@ pub struct SearchArgs {
     /// Number of candidate sets; each is evaluated exactly.
     #[arg(long)]
     pub candidates: usize,
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Write the best set to this file (atomically).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-    /// Print a JSON object with the discrepancy, the points and the witness.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
 #[derive(clap::Args, Debug)]
@@ -47,22 +54,16 @@ pub struct OptimizeArgs {
     /// Exact evaluations to spend.
     #[arg(long)]
     pub evaluations: usize,
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Write the optimised set to this file (atomically).
-    #[arg(long)]
-    pub out: Option<PathBuf>,
-    /// Print a JSON object with the discrepancy, the points and the witness.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
-fn report(found: &Found, what: &str, extra: serde_json::Value, json_output: bool, out: Option<&PathBuf>, seconds: f64) -> Result<()> {
-    if let Some(path) = out {
+fn report(found: &Found, what: &str, extra: serde_json::Value, run: &RunArgs, seconds: f64) -> Result<()> {
+    if let Some(path) = &run.out {
         let comment = format!("{what}: exact half-plane discrepancy {}", format_significant(found.discrepancy.value, 17));
         write_atomically(path, format_points(&found.points, Some(&comment)).as_bytes())?;
     }
-    if json_output {
+    if run.json {
         let mut object = json!({
             "n": found.points.len(),
             "discrepancy": found.discrepancy.value,
@@ -88,11 +89,12 @@ pub fn run_search(args: &SearchArgs) -> Result<()> {
     }
     let start = Instant::now();
     let bar = progress::bar(args.candidates as u64, &format!("best of {} {} sets", args.candidates, args.kind));
-    let found = best_of(args.kind, args.n, args.candidates, args.seed, &|k| bar.inc(k as u64));
+    let seed = args.run.seed;
+    let found = best_of(args.kind, args.n, args.candidates, seed, &|k| bar.inc(k as u64));
     bar.finish_and_clear();
-    let what = format!("best of {} {} sets of {} points, seed {}", args.candidates, args.kind, args.n, args.seed);
-    let extra = json!({ "kind": args.kind.name(), "candidates": args.candidates, "seed": args.seed });
-    report(&found, &what, extra, args.json, args.out.as_ref(), start.elapsed().as_secs_f64())
+    let what = format!("best of {} {} sets of {} points, seed {seed}", args.candidates, args.kind, args.n);
+    let extra = json!({ "kind": args.kind.name(), "candidates": args.candidates, "seed": seed });
+    report(&found, &what, extra, &args.run, start.elapsed().as_secs_f64())
 }
 
 pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
@@ -115,15 +117,16 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
         (None, Some(kind)) => {
             let n = args.n.ok_or_else(|| input("-n is needed with --kind"))?;
             check_n(n)?;
-            (generate(kind, n, args.seed), format!("{kind}"))
+            (generate(kind, n, args.run.seed), format!("{kind}"))
         }
         (None, None) => return Err(input("give a start: --start FILE or --kind KIND")),
     };
     let start = Instant::now();
     let bar = progress::bar(args.evaluations as u64, "optimising");
-    let found = optimize(&start_points, args.evaluations, args.seed, &|k| bar.inc(k as u64));
+    let seed = args.run.seed;
+    let found = optimize(&start_points, args.evaluations, seed, &|k| bar.inc(k as u64));
     bar.finish_and_clear();
-    let what = format!("optimised from {origin} with {} evaluations, seed {}", args.evaluations, args.seed);
-    let extra = json!({ "start": origin, "seed": args.seed });
-    report(&found, &what, extra, args.json, args.out.as_ref(), start.elapsed().as_secs_f64())
+    let what = format!("optimised from {origin} with {} evaluations, seed {seed}", args.evaluations);
+    let extra = json!({ "start": origin, "seed": seed });
+    report(&found, &what, extra, &args.run, start.elapsed().as_secs_f64())
 }

@@ -9,7 +9,6 @@
 
 use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
 use crate::arrangement::{levels::levels, Arrangement, TooLarge, VertexKind};
-use crate::predicates::{orient2d, Sign};
 use crate::sample_set::SampleSet;
 
 /// The default limit on the arrangement's memory: 4 GiB.
@@ -56,17 +55,10 @@ pub fn discrepancy(set: &SampleSet, memory_limit: usize) -> Result<Discrepancy, 
         start = end;
     }
 
-    // Single-point candidates, counted directly.
+    // Single-point candidates, counted directly (O(n) each).
     for &p in &d.points {
         for &b in boundary_partners(p).as_slice() {
-            let (mut left, mut on) = (0, 0);
-            for (&q, &w) in d.points.iter().zip(&d.weights) {
-                match orient2d(p, b, q) {
-                    Sign::Positive => left += w,
-                    Sign::Zero => on += w,
-                    Sign::Negative => {}
-                }
-            }
+            let (left, on) = super::brute::count(&d, p, b);
             best.offer(p, b, [Through::Sample, Through::Boundary], left, on);
         }
     }

@@ -10,7 +10,7 @@ use crate::predicates::{orient2d, Point, Sign};
 use crate::sample_set::{Distinct, SampleSet};
 
 /// Counts the points strictly left of `a → b` and on the line, with multiplicity.
-fn count(d: &Distinct, a: Point, b: Point) -> (u32, u32) {
+pub(crate) fn count(d: &Distinct, a: Point, b: Point) -> (u32, u32) {
     let (mut left, mut on) = (0, 0);
     for (&p, &w) in d.points.iter().zip(&d.weights) {
         match orient2d(a, b, p) {
