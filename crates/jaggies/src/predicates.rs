@@ -56,16 +56,6 @@ pub enum Sign {
 }
 
 impl Sign {
-    /// The sign of a number that is known to be exact (for example an exact integer count).
-    #[inline]
-    pub fn of_i64(v: i64) -> Sign {
-        match v.cmp(&0) {
-            Ordering::Less => Sign::Negative,
-            Ordering::Equal => Sign::Zero,
-            Ordering::Greater => Sign::Positive,
-        }
-    }
-
     #[inline]
     pub fn reversed(self) -> Sign {
         match self {
@@ -462,6 +452,21 @@ mod tests {
             Sign::Positive
         );
         assert_eq!(sign_of_sum_of_products(&[]), Sign::Zero);
+    }
+
+    #[test]
+    fn lex_key_orders_pixel_points_like_cmp_lex() {
+        let values = [0.0, f64::from_bits(1), 1e-300, 0.25, 0.5, 0.5f64.next_up(), 0.75, 1.0];
+        for &ax in &values {
+            for &ay in &values {
+                for &bx in &values {
+                    for &by in &values {
+                        let (a, b) = (p(ax, ay), p(bx, by));
+                        assert_eq!(lex_key(a).cmp(&lex_key(b)), cmp_lex(a, b), "{a:?} {b:?}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

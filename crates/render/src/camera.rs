@@ -80,10 +80,6 @@ impl Projection {
         }
     }
 
-    pub fn is_orthographic(&self) -> bool {
-        !self.perspective
-    }
-
     /// For an orthographic camera: the image point (pixel units) a world point projects to.
     pub fn to_image(&self, p: Vec3) -> (f64, f64) {
         if self.pixels {

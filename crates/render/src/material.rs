@@ -46,12 +46,6 @@ impl Texture {
             }
         }
     }
-
-    /// Whether the texture is one colour per region with exact region boundaries (for the analytic
-    /// reference).
-    pub fn is_flat(&self) -> bool {
-        matches!(self, Texture::Solid(_) | Texture::HalfPlane { .. })
-    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
