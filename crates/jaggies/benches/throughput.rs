@@ -1,5 +1,5 @@
 //! Exact evaluations per second on one core, the inner loop of searches: the Evaluator (the
-//! small-set kernel up to 32 points, the sweep above), against the sweep and brute, on 256 jittered
+//! small-set kernel up to 64 points, the sweep above), against the sweep and brute, on 256 jittered
 //! sets of n = 16 and n = 64 (fixed seeds). Time per iteration = 256 evaluations.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};

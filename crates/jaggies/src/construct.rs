@@ -6,6 +6,7 @@
 //! The result is within a few units of `2^-53` of the exact area.
 
 use crate::predicates::{orient2d, Point, Sign};
+use wide::f64x4;
 
 /// The corners of the pixel, counter-clockwise from the origin.
 pub const PIXEL_CORNERS: [Point; 4] =
@@ -121,6 +122,40 @@ pub fn area_left_of_chord(c: Point, u: (f64, f64), forward: Edge, backward: Edge
     twice / 2.0
 }
 
+/// The areas of the pixel to the left of four directed lines through `c`, with directions
+/// `(ux[k], uy[k])`, for `c` strictly inside the pixel and folded directions (`ux > 0`, or `ux = +0`
+/// and `uy > 0`), without knowing which edges the lines leave by: no table, no branch, four lines
+/// side by side.
+///
+/// By Green's theorem `2A = ∮ x dy − y dx` around the left part. Along the bottom (`y = 0, dy = 0`)
+/// and the left edge (`x = 0, dx = 0`) the integrand vanishes; along the right edge it is the
+/// length of the part left of the line, along the top edge likewise (traversed right to left,
+/// `−y dx = |dx|`); along the chord from the backward exit `B = c − t_b·u` to the forward exit
+/// `F = c + t_f·u` it is `B × F = (t_f + t_b)·(c × u)`. So
+/// `2A = right + top + (t_f + t_b)·(c × u)`, where `t_f, t_b` are the smaller positive exit
+/// parameters over the two axes. A direction along an axis makes the other axis's parameters and
+/// slope infinite (`1/+0 = +∞` with a positive numerator), never NaN, so the minima and clamps are
+/// right without a case (and the NaN-blind `fast_min`/`fast_max` are safe). Every term is at most
+/// about 2 in size, each with a few roundings, and there is no fused multiply-add: the areas are
+/// the same on every platform and within about `10·2^-53` of the exact areas of the lines through
+/// `c` with directions `u`.
+#[inline]
+pub fn areas_left_of_lines_through_interior(c: Point, ux: f64x4, uy: f64x4) -> f64x4 {
+    let (zero, one) = (f64x4::ZERO, f64x4::ONE);
+    let (cx, cy) = (f64x4::splat(c.x), f64x4::splat(c.y));
+    let (ix, iy) = (one / ux, one / uy);
+    let up = uy.simd_ge(zero);
+    let unit = |v: f64x4| v.fast_max(zero).fast_min(one);
+    let forward = ((one - cx) * ix).fast_min(up.select(one - cy, -cy) * iy);
+    let backward = (cx * ix).fast_min(up.select(cy, cy - one) * iy);
+    // Where the lines meet x = 1 and y = 1; the left side is above the first (ux ≥ 0) and, for an
+    // upward line, left of the second.
+    let right = one - unit(cy + (one - cx) * (uy * ix));
+    let crossing_top = unit(cx + (one - cy) * (ux * iy));
+    let top = up.select(crossing_top, one - crossing_top);
+    f64x4::splat(0.5) * (right + top + (forward + backward) * (cx * uy - cy * ux))
+}
+
 /// `CORNER_CHAIN[f][b]`: the shoelace sum along the pixel's corners from corner `f + 1` to corner `b`
 /// counter-clockwise. With corners (0,0), (1,0), (1,1), (0,1), the only non-zero steps are
 /// (1,0) → (1,1) and (1,1) → (0,1), each 1.
@@ -201,6 +236,49 @@ mod tests {
             checked += 1;
         }
         assert_eq!(checked, 3600);
+    }
+
+    #[test]
+    fn interior_line_areas_match_the_clipping() {
+        // Random centres and folded directions, the axis directions, and lines through corners.
+        // Coordinates are multiples of 2^-20 and directions of 2^-40, so that `b = c + u` is exact
+        // and the clipping sees the very same line.
+        let mut state = 0x9e3779b97f4a7c15u64;
+        let mut bits = |k: u32| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> (64 - k)) as f64
+        };
+        let (coarse, fine) = (2f64.powi(-20), 2f64.powi(-40));
+        let mut worst = 0.0f64;
+        let mut checked = 0;
+        for k in 0..20000 {
+            let c = Point::new(bits(20).max(1.0) * coarse, bits(20).max(1.0) * coarse);
+            let mut u = [(0.0, 1.0), (1.0, 0.0), (1.0 - c.x, 1.0 - c.y), (1.0 - c.x, -c.y)];
+            if k % 2 == 1 {
+                // Random folded directions, two of them within 2^-32 of an axis.
+                u = [
+                    (bits(20) * coarse, (bits(20) - 524288.0) * coarse),
+                    ((bits(20) + 1.0) * coarse, (bits(8) - 128.0) * fine),
+                    (bits(8) * fine, (bits(20) + 1.0) * coarse),
+                    (bits(8) * fine, -(bits(20) + 1.0) * coarse),
+                ];
+                for d in &mut u {
+                    if d.0 == 0.0 && d.1 <= 0.0 {
+                        *d = (1.0, 0.0);
+                    }
+                }
+            }
+            let areas = areas_left_of_lines_through_interior(c, f64x4::new(u.map(|d| d.0)), f64x4::new(u.map(|d| d.1)));
+            for (area, d) in areas.to_array().into_iter().zip(u) {
+                let b = Point::new(c.x + d.0, c.y + d.1);
+                worst = worst.max((area - area_left_of(c, b)).abs());
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 80000);
+        assert!(worst < 1e-15, "largest difference {worst:e}");
     }
 
     #[test]

@@ -33,6 +33,7 @@
 //! boundary points such as `2·px − 1`, which are representable).
 
 use std::cmp::Ordering;
+use wide::i32x8;
 
 /// A point of the plane with `f64` coordinates.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -346,7 +347,14 @@ pub fn pencil_key(centre: Point, q: Point, half: Sign) -> u32 {
     // Folding negates (exactly) when q is before the centre: a multiplication rather than a branch,
     // because which half a point falls in is a coin toss that a predictor loses half the time.
     let fold = if half == Sign::Positive { 1.0 } else { -1.0 };
-    let (dx, dy) = ((q.x - centre.x) * fold, (q.y - centre.y) * fold);
+    pencil_key_of_folded((q.x - centre.x) * fold, (q.y - centre.y) * fold)
+}
+
+/// [`pencil_key`] from the folded direction itself, `(dx, dy) = ±(q − centre)` with both differences
+/// rounded as there (the error analysis above covers exactly this input). For loops that keep the
+/// coordinates in separate arrays, so that the keys of many lines are computed side by side.
+#[inline]
+pub fn pencil_key_of_folded(dx: f64, dy: f64) -> u32 {
     let t = dy / (dx + dy.abs());
     // (t + 1)·(2^31 − 1) ∈ [0, 2^32 − 2]; adding 2^52 rounds it to the nearest integer, which then
     // sits in the low 32 bits of the mantissa: one addition instead of a saturating conversion.
@@ -365,6 +373,25 @@ pub fn cmp_pencil_keys(k1: u32, k2: u32) -> Option<Ordering> {
     } else {
         None
     }
+}
+
+/// A [`pencil_key`] with its sign bit flipped, as `i32`: signed comparison orders these as unsigned
+/// comparison orders the keys, and signed comparison is what vector units have. At most `2^31 − 2`.
+#[inline]
+pub fn biased_pencil_key(key: u32) -> i32 {
+    (key ^ 0x8000_0000) as i32
+}
+
+/// [`cmp_pencil_keys`]`(other, keys[t])` for eight keys at once, all biased ([`biased_pencil_key`]),
+/// for loops that compare one direction with many: the masks (−1 where true) of the lanes where
+/// `other`'s direction is certainly earlier (`Some(Less)`) and certainly later (`Some(Greater)`).
+/// Where neither, only [`cmp_pencil_direction`] can decide.
+#[inline]
+pub fn cmp_pencil_keys_x8(other: i32, keys: i32x8) -> (i32x8, i32x8) {
+    // Biased keys are at most 2^31 − 2: `+ 1` cannot overflow.
+    let earlier = keys.simd_gt(i32x8::splat(other + 1)); // other ≤ key − 2
+    let later = i32x8::splat(other).simd_gt(keys + i32x8::ONE); // other ≥ key + 2
+    (earlier, later)
 }
 
 /// The order of the dual lines `p*` and `q*` (`p* : y = px·x − py`) at `x = +∞`, from bottom to top:

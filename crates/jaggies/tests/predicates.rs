@@ -121,33 +121,91 @@ fn named_case_underflow_flips_the_float_sign() {
     assert_eq!(orient2d(a, b, c), Sign::Negative);
 }
 
+/// The exact order of the lines `centre–q1` and `centre–q2` by folded direction, in rationals (angle
+/// of the lexicographically positive direction, compared by cross product).
+fn exact_pencil_order(centre: Point, q1: Point, q2: Point) -> Ordering {
+    let fold = |q: Point| {
+        let (cx, cy) = qp(centre);
+        let (x, y) = qp(q);
+        let (dx, dy) = (&x - &cx, &y - &cy);
+        let positive = dx > num_traits::Zero::zero() || (dx == num_traits::Zero::zero() && dy > num_traits::Zero::zero());
+        if positive {
+            (dx, dy)
+        } else {
+            (-dx, -dy)
+        }
+    };
+    let (v1, v2) = (fold(q1), fold(q2));
+    let cross = &v1.0 * &v2.1 - &v1.1 * &v2.0;
+    cross.cmp(&num_traits::Zero::zero()).reverse()
+}
+
 #[test]
 fn pencil_order_matches_rational_slopes() {
-    // cmp_pencil_direction against the exact order of folded directions computed in rationals
-    // (angle of the lexicographically positive direction, compared by cross product).
+    // cmp_pencil_direction against the exact order of folded directions computed in rationals.
     let mut rng = Rng::new(0x0121_7e48);
     for case in 0..50_000 {
         let [centre, q1, q2] = near_degenerate_triple(&mut rng);
         if q1 == centre || q2 == centre {
             continue;
         }
-        let fold = |q: Point| {
-            let (cx, cy) = qp(centre);
-            let (x, y) = qp(q);
-            let (dx, dy) = (&x - &cx, &y - &cy);
-            let positive = dx > num_traits::Zero::zero() || (dx == num_traits::Zero::zero() && dy > num_traits::Zero::zero());
-            if positive {
-                (dx, dy)
-            } else {
-                (-dx, -dy)
-            }
-        };
-        let (v1, v2) = (fold(q1), fold(q2));
-        let cross = &v1.0 * &v2.1 - &v1.1 * &v2.0;
-        let expected = cross.cmp(&num_traits::Zero::zero()).reverse();
         let got = cmp_pencil_direction(centre, q1, pencil_half(centre, q1), q2, pencil_half(centre, q2));
-        assert_eq!(got, expected, "case {case}: {centre:?} {q1:?} {q2:?}");
+        assert_eq!(got, exact_pencil_order(centre, q1, q2), "case {case}: {centre:?} {q1:?} {q2:?}");
     }
+}
+
+#[test]
+fn pencil_keys_decide_only_what_they_decide_right() {
+    // Whenever two keys claim an order (two units apart), it is the exact one; the eight-lane form
+    // claims exactly what the scalar one does. Near-degenerate triples of the pixel, triples whose
+    // keys are one unit apart in the wrong order (a margin of one unit would fail on them), and
+    // random ones.
+    let mut rng = Rng::new(0x0121_7e49);
+    let (mut decided, mut undecided, mut one_apart_wrong) = (0, 0, 0);
+    let mut triples = Vec::new();
+    while triples.len() < 60_000 {
+        let triple = match triples.len() % 3 {
+            0 => near_degenerate_triple(&mut rng),
+            1 => keys_one_unit_apart_in_the_wrong_order(&mut rng),
+            _ => [(); 3].map(|_| Point::new(rng.unit(), rng.unit())),
+        };
+        let in_pixel = triple.iter().all(|p| (0.0..=1.0).contains(&p.x) && (0.0..=1.0).contains(&p.y));
+        if in_pixel && triple[1] != triple[0] && triple[2] != triple[0] {
+            triples.push(triple);
+        }
+    }
+    for (case, chunk) in triples.chunks(8).enumerate() {
+        let [centre, q1, _] = chunk[0];
+        let other = pencil_key(centre, q1, pencil_half(centre, q1));
+        let mut keys = [0i32; 8];
+        for (t, &[c, a, b]) in chunk.iter().enumerate() {
+            let (ka, kb) = (pencil_key(c, a, pencil_half(c, a)), pencil_key(c, b, pencil_half(c, b)));
+            match cmp_pencil_keys(ka, kb) {
+                Some(order) => {
+                    assert_eq!(order, exact_pencil_order(c, a, b), "case {case}.{t}: {c:?} {a:?} {b:?}");
+                    decided += 1;
+                }
+                None => undecided += 1,
+            }
+            if ka.abs_diff(kb) == 1 && ka.cmp(&kb) != exact_pencil_order(c, a, b) {
+                one_apart_wrong += 1;
+            }
+            keys[t] = biased_pencil_key(kb);
+            // Keys from other centres too: the eight-lane form is checked on the keys alone.
+            if t % 2 == 1 {
+                keys[t] = biased_pencil_key(other.wrapping_add(t as u32 % 3).min(u32::MAX - 1));
+            }
+        }
+        let (earlier, later) = cmp_pencil_keys_x8(biased_pencil_key(other), wide::i32x8::new(keys));
+        for (t, &biased) in keys.iter().enumerate().take(chunk.len()) {
+            let expected = cmp_pencil_keys(other, (biased as u32) ^ 0x8000_0000);
+            assert_eq!(earlier.as_array()[t] == -1, expected == Some(Ordering::Less), "case {case}.{t}");
+            assert_eq!(later.as_array()[t] == -1, expected == Some(Ordering::Greater), "case {case}.{t}");
+        }
+    }
+    // The generated cases reach both outcomes, and the cases that need the margin.
+    let counts = (decided, undecided, one_apart_wrong);
+    assert!(decided > 10_000 && undecided > 10_000 && one_apart_wrong > 10_000, "{counts:?}");
 }
 
 #[test]

@@ -128,14 +128,15 @@ fn no_random_half_plane_beats_the_reported_discrepancy() {
 
 #[test]
 fn the_evaluator_agrees_with_brute_on_ten_thousand_degenerate_sets() {
-    // The Evaluator (the small-set kernel up to 32 distinct points, the sweep above) is the inner
-    // loop of searches: it gets its own run against the oracle, witness included.
+    // The Evaluator (the small-set kernel up to 64 distinct points, the sweep above) is the inner
+    // loop of searches: it gets its own run against the oracle, witness included. One evaluator for
+    // all cases, as a search uses it; one case in fifty is large enough for the sweep.
     let mut rng = Rng::new(0x4a41_4747_4945_5304);
     let mut evaluator = jaggies::Evaluator::new();
     let mut cases = 0;
     while cases < 10_200 {
         for family in FAMILIES {
-            let n = 1 + rng.below(48) as usize;
+            let n = if cases % 50 == 0 { 65 + rng.below(40) } else { 1 + rng.below(64) } as usize;
             let points = generate(&mut rng, family, n);
             let s = set(&points);
             let d = evaluator.evaluate(&s);
@@ -153,6 +154,31 @@ fn the_evaluator_agrees_with_brute_on_ten_thousand_degenerate_sets() {
             }
             assert_witness_attains(&s, &d, &format!("evaluator case {cases} ({family:?})"));
             cases += 1;
+        }
+    }
+}
+
+#[test]
+fn near_ties_of_the_pencil_keys_agree_with_brute() {
+    // Sets around three points whose keys are one unit apart in the wrong order (the uncertain path
+    // of every sweep). The points are within about 1e-16 of collinear, so a point put on the wrong
+    // side moves the value by about that much only: these cases check that the uncertain path runs
+    // and agrees, not the width of the margin (the predicate tests check that against rationals).
+    let mut rng = Rng::new(0x4a41_4747_4945_5305);
+    let mut evaluator = jaggies::Evaluator::new();
+    for case in 0..300 {
+        let mut points = keys_one_unit_apart_in_the_wrong_order(&mut rng).to_vec();
+        // Alone, and among a few other points.
+        if case % 2 == 1 {
+            points.extend((0..1 + rng.below(6)).map(|_| Point::new(rng.unit(), rng.unit())));
+        }
+        let s = set(&points);
+        let reference = brute::discrepancy(&s).value;
+        let evaluated = evaluator.evaluate(&s).value;
+        let listing = format_points(&points, None);
+        assert!((evaluated - reference).abs() <= 1e-12, "case {case}: evaluator {evaluated}, brute {reference}\n{listing}");
+        for algorithm in [Algorithm::Angular, Algorithm::Arrangement] {
+            assert_eq!(disagreement(&points, algorithm), None, "case {case}\n{listing}");
         }
     }
 }

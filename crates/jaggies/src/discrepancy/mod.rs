@@ -219,6 +219,12 @@ impl<'a> Best<'a> {
         self.offer_with_area(a, b, kinds, left, on, area_left_of(a, b));
     }
 
+    /// The largest value offered so far (−∞ before the first).
+    #[inline]
+    pub(crate) fn value(&self) -> f64 {
+        self.value
+    }
+
     /// As [`Best::offer`], with the area of the left side already constructed.
     #[inline]
     pub(crate) fn offer_with_area(&mut self, a: Point, b: Point, kinds: [Through; 2], left: u32, on: u32, area: f64) {

@@ -2,123 +2,244 @@
 //!
 //! # Design note
 //!
-//! *What.* The same candidate lines and counts as [`super::angular`], for sets of a few dozen points,
+//! *What.* The same candidate lines and counts as [`super::angular`], for sets of up to 64 points,
 //! where the sweep's sorting and bookkeeping cost more than the counting they save.
 //!
 //! *How.* The folded direction of the line through two points is the same seen from either, and so
 //! is its [`pencil_key`] (the fold negates exactly): one matrix `K` of keys per evaluation, `K[i][j]`
-//! for the line `p_i p_j`. For a centre `p_i` the line to `p_j` in folded direction `θ` has on its left
-//! the points after `p_i` (index above `i`: the points are sorted) whose direction is later than `θ`,
-//! and the points before `p_i` whose direction is earlier; on it, those of direction `θ` (see the
-//! angular note). So each candidate's count is two passes over row `i` of `K`, one over the indices
-//! below `i`, one over those above: branch-free integer work that the compiler vectorises. Keys at
-//! least two units apart decide by themselves ([`cmp_pencil_keys`]); if another key is closer than
-//! that, the candidate is recounted with the exact comparator ([`cmp_pencil_direction`]), which also
-//! finds the points collinear with it.
+//! for the line `p_i p_j`, each row's upper part computed side by side from coordinate arrays. For a
+//! centre `p_i` the line to `p_j` in folded direction `θ` has on its left the points after `p_i`
+//! (index above `i`: the points are sorted) whose direction is later than `θ`, and the points before
+//! `p_i` whose direction is earlier; on it, those of direction `θ` (see the angular note).
+//!
+//! A centre's candidate lines are laid out as *lanes*: the lines to the points after it, then its
+//! single-point candidates ([`boundary_partners`]), padded to blocks of [`LANES`]. The counts are one
+//! pass over the other points, each compared with all lanes at once (no horizontal sums), and the
+//! areas one pass over the lanes ([`areas_left_of_lines_through_interior`], no table, no branch):
+//! explicit vector code ([`wide`], safe, SSE2 or wider as the target allows). Keys at least two
+//! units apart decide by themselves ([`cmp_pencil_keys`]). A lane with another key closer than that
+//! is repaired with the exact comparator ([`cmp_pencil_direction`]) on those close points only, which
+//! also finds the points collinear with it (their keys are at most one unit apart). Keys are stored
+//! biased ([`biased_pencil_key`]) and compared eight at a time ([`cmp_pencil_keys_x8`]).
+//!
+//! Lanes are offered to [`Best`] four at a time: a quad whose counts are all certified and none of
+//! whose lines beats the best value so far (tested with the same `k / n` as the fractions table) is
+//! skipped whole, which is most of them once a good candidate has been seen.
 //!
 //! A line through several points is evaluated once: from its lexicographically smallest point, and
-//! there by its lowest-index point after the centre. The centre's single-point candidates
-//! ([`boundary_partners`], weight zero) are counted the same way, and skipped when a sample point
-//! lies on their line or an earlier partner has their direction.
+//! there by its lowest-index point after the centre. The single-point candidates (weight zero) are
+//! skipped when a sample point lies on their line or an earlier partner has their direction. Lanes
+//! are offered to [`Best`] in a fixed order (points after the centre by index, then partners), so
+//! the witness is the one the order picks on ties.
 //!
-//! *Complexity.* `O(m²)` per centre, `O(m³)` in all, with a small constant: for `m` up to a few dozen
-//! it beats the `O(m² log m)` sweep ([`SMALL_MAX_POINTS`], measured in docs/benchmarks.md).
+//! *Complexity.* `O(m²)` per centre, `O(m³)` in all, with a small constant: for `m` up to 64 it
+//! beats the `O(m² log m)` sweep ([`SMALL_MAX_POINTS`], measured in docs/benchmarks.md).
 
-use super::angular::CornerEvents;
 use super::{boundary_partners, Best, Discrepancy, Through};
-use crate::construct::area_left_of_chord;
-use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
+use crate::construct::areas_left_of_lines_through_interior;
+use crate::predicates::{
+    biased_pencil_key, cmp_pencil_direction, cmp_pencil_keys, cmp_pencil_keys_x8, pencil_half, pencil_key,
+    pencil_key_of_folded, Point, Sign,
+};
 use crate::sample_set::Distinct;
 use std::cmp::Ordering;
+use wide::{f64x4, i32x4, i32x8};
 
-/// Up to this many distinct points [`super::Evaluator`] uses this kernel rather than the sweep
-/// (measured: faster up to about 25, even at 36, slower above; docs/benchmarks.md).
-pub const SMALL_MAX_POINTS: usize = 32;
+/// Up to this many distinct points [`super::Evaluator`] uses this kernel rather than the sweep:
+/// measured faster on random, jittered and grid sets up to 64 points, about even at 96 to 128
+/// (docs/benchmarks.md).
+pub const SMALL_MAX_POINTS: usize = 64;
 
-/// The key matrix and an index ramp, reused across evaluations.
+/// Lanes are padded to a multiple of this: two 128-bit vectors of `i32`, one 256-bit one, and the
+/// vector loops need no scalar remainder.
+const LANES: usize = 8;
+
+/// Buffers reused across evaluations, grown and never cleared: every slot whose value is used is
+/// written first.
 #[derive(Default)]
 pub(crate) struct SmallScratch {
-    keys: Vec<u32>,
-    ramp: Vec<u32>,
+    /// `m × m`, row-major, biased keys; the diagonal is unused.
+    keys: Vec<i32>,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    lanes: Lanes,
 }
 
-/// Left of the line in direction `key` through centre `i`, from row `i` of the key matrix: points
-/// before `i` with an earlier direction, after `i` with a later one. Also how many other keys are
-/// closer than two units to `key` (then the count is not certified). One loop over the whole row with
-/// the side as a mask of the index, so that it vectorises even for short rows; the diagonal (the
-/// centre itself) is taken out afterwards. Keys are at most `2^32 − 2`, so `± 1` cannot wrap.
-#[inline]
-fn certified_count(row: &[u32], weights: &[u32], ramp: &[u32], i: usize, key: u32) -> (u32, u32) {
-    // Equal lengths, u32 lanes throughout (`ramp[j] = j`: a 64-bit index compare would not vectorise).
-    let n = row.len().min(weights.len()).min(ramp.len());
-    let (row, weights, ramp) = (&row[..n], &weights[..n], &ramp[..n]);
-    let centre = i as u32;
-    let tally = |index: u32, k: u32| -> (u32, u32) {
-        let after = ((index > centre) as u32).wrapping_neg();
-        let earlier = ((k + 1 < key) as u32).wrapping_neg(); // k ≤ key − 2
-        let later = ((k > key + 1) as u32).wrapping_neg(); // k ≥ key + 2
-        ((later & after) | (earlier & !after), 1 & !(earlier | later))
-    };
-    let (mut left, mut close) = (0u32, 0u32);
-    for j in 0..n {
-        let (counted, near) = tally(ramp[j], row[j]);
-        left += weights[j] & counted;
-        close += near;
+/// One centre's candidate lines, one entry per lane.
+#[derive(Default)]
+struct Lanes {
+    key: Vec<i32>,
+    /// The folded direction of the line (towards the lexicographically later point).
+    ux: Vec<f64>,
+    uy: Vec<f64>,
+    /// Weight of the points certified left of the line; of the points known on it (the centre, and
+    /// the lane's own point); how many other keys are within one unit of its key (then the counts
+    /// are not certified). Signed, as the vector units compare.
+    left: Vec<i32>,
+    on: Vec<i32>,
+    close: Vec<i32>,
+    area: Vec<f64>,
+    /// The partner and its half, for the single-point lanes (after the `m − 1 − i` point lanes).
+    partners: Vec<(Point, Sign)>,
+    /// Lanes in use, padding included; the vectors may be longer.
+    len: usize,
+}
+
+impl Lanes {
+    /// Room for `count` lanes, padded to whole blocks. The padding lanes hold whatever an earlier
+    /// centre left there (or the initial values): the vector loops compute them, nothing reads them.
+    fn reset(&mut self, count: usize) {
+        self.len = count.div_ceil(LANES) * LANES;
+        if self.key.len() < self.len {
+            self.key.resize(self.len, 0);
+            self.ux.resize(self.len, 1.0);
+            self.uy.resize(self.len, 0.0);
+            self.left.resize(self.len, 0);
+            self.on.resize(self.len, 0);
+            self.close.resize(self.len, 0);
+            self.area.resize(self.len, 0.0);
+        }
+        self.partners.clear();
     }
-    let (counted, near) = tally(centre, row[i]);
-    (left - (weights[i] & counted), close - near)
 }
 
 /// The exact half-plane discrepancy of a small set.
 pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch) -> Discrepancy {
     let m = d.len();
-    let SmallScratch { keys, ramp } = scratch;
-    keys.clear();
-    keys.resize(m * m, 0);
-    if ramp.len() < m {
-        *ramp = (0..m as u32).collect();
-    }
+    let SmallScratch { keys, xs, ys, lanes } = scratch;
+    xs.clear();
+    ys.clear();
+    xs.extend(d.points.iter().map(|p| p.x));
+    ys.extend(d.points.iter().map(|p| p.y));
+    keys.resize(keys.len().max(m * m), 0);
     for i in 0..m {
+        // The points after the centre are in the positive half: no fold.
+        let (cx, cy) = (xs[i], ys[i]);
+        let row = &mut keys[i * m + i + 1..(i + 1) * m];
+        for ((key, &x), &y) in row.iter_mut().zip(&xs[i + 1..]).zip(&ys[i + 1..]) {
+            *key = biased_pencil_key(pencil_key_of_folded(x - cx, y - cy));
+        }
         for j in i + 1..m {
-            let k = pencil_key(d.points[i], d.points[j], Sign::Positive);
-            keys[i * m + j] = k;
-            keys[j * m + i] = k;
+            keys[j * m + i] = keys[i * m + j];
         }
     }
     let mut best = Best::new(fractions);
     for i in 0..m {
-        centre(d, &keys[i * m..(i + 1) * m], &ramp[..m], i, &mut best);
+        centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, lanes, &mut best);
     }
     best.finish()
 }
 
-fn centre(d: &Distinct, row: &[u32], ramp: &[u32], i: usize, best: &mut Best) {
+/// For every lane, the weight of the other points certified left of its line, and how many keys
+/// other than its own point's (the first `point_lanes` lanes have one) are within one unit of its
+/// key. Block by block, each block's keys and tallies held in vector registers while every other
+/// point (its key in `row`, the centre's row of the key matrix) is compared with all of its lanes at
+/// once. (Explicit vectors: left to itself the compiler vectorises over the other points instead,
+/// and spills the lanes.)
+fn count_lanes<const UNIT_WEIGHTS: bool>(
+    row: &[i32],
+    weights: &[u32],
+    i: usize,
+    point_lanes: usize,
+    lanes: &mut Lanes,
+) {
+    let len = lanes.len;
+    let Lanes { key, left, close, .. } = lanes;
+    let others = row.len() as i32 - 1;
+    let blocks = key[..len].chunks_exact(LANES).zip(left.chunks_exact_mut(LANES)).zip(close.chunks_exact_mut(LANES));
+    for (block, ((key, left), close)) in blocks.enumerate() {
+        let key = i32x8::from(key);
+        let (mut counted, mut far) = (i32x8::ZERO, i32x8::ZERO);
+        // Before the centre a point is left of a lane's line when its direction is earlier, after the
+        // centre when it is later: two loops, so that the choice is not made per lane. Masks are −1
+        // where true; `far` sums minus the points whose key decides. Without duplicates every
+        // weight is 1 and `counted` sums minus the points left.
+        let weigh = |mask: i32x8, weight: u32| if UNIT_WEIGHTS { mask } else { mask & i32x8::splat(-(weight as i32)) };
+        for (&other, &weight) in row[..i].iter().zip(&weights[..i]) {
+            let (earlier, later) = cmp_pencil_keys_x8(other, key);
+            counted += weigh(earlier, weight);
+            far += earlier | later;
+        }
+        for (&other, &weight) in row[i + 1..].iter().zip(&weights[i + 1..]) {
+            let (earlier, later) = cmp_pencil_keys_x8(other, key);
+            counted += weigh(later, weight);
+            far += earlier | later;
+        }
+        let close_keys = i32x8::splat(others) + far;
+        for (t, (&l, &c)) in counted.as_array().iter().zip(close_keys.as_array()).enumerate() {
+            left[t] = -l;
+            close[t] = c - (block * LANES + t < point_lanes) as i32;
+        }
+    }
+}
+
+fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &mut Lanes, best: &mut Best) {
     let c = d.points[i];
     let m = d.len();
     let weight = d.weights[i];
     let interior = c.x > 0.0 && c.x < 1.0 && c.y > 0.0 && c.y < 1.0;
-    let corners = CornerEvents::new(c);
-    let mut evaluate = |q: Point, half: Sign, key: u32, left: u32, on: u32, through: Through| {
-        // Directed towards the lexicographically later point: the folded direction.
-        let (from, to, kinds) = if half == Sign::Positive {
-            (c, q, [Through::Sample, through])
-        } else {
-            (q, c, [through, Through::Sample])
-        };
-        if interior {
-            let (forward, backward) = corners.exits(q, half, key);
-            let area = area_left_of_chord(c, (to.x - from.x, to.y - from.y), forward, backward);
-            best.offer_with_area(from, to, kinds, left, on, area);
-        } else {
-            best.offer(from, to, kinds, left, on);
+
+    // The lanes: lines to the points after the centre, then the single-point candidates.
+    let partners = boundary_partners(c);
+    let partners = partners.as_slice();
+    let point_lanes = m - 1 - i;
+    lanes.reset(point_lanes + partners.len());
+    lanes.key[..point_lanes].copy_from_slice(&row[i + 1..]);
+    for (u, &x) in lanes.ux.iter_mut().zip(&xs[i + 1..]) {
+        *u = x - c.x;
+    }
+    for (u, &y) in lanes.uy.iter_mut().zip(&ys[i + 1..]) {
+        *u = y - c.y;
+    }
+    for (k, &b) in partners.iter().enumerate() {
+        let half = pencil_half(c, b);
+        let key = pencil_key(c, b, half);
+        // An earlier partner with the same direction is the same line.
+        let repeated = partners[..k].iter().any(|&e| {
+            let e_half = pencil_half(c, e);
+            cmp_pencil_keys(pencil_key(c, e, e_half), key).is_none()
+                && cmp_pencil_direction(c, e, e_half, b, half) == Ordering::Equal
+        });
+        if !repeated {
+            let lane = point_lanes + lanes.partners.len();
+            let fold = if half == Sign::Positive { 1.0 } else { -1.0 };
+            lanes.key[lane] = biased_pencil_key(key);
+            lanes.ux[lane] = (b.x - c.x) * fold;
+            lanes.uy[lane] = (b.y - c.y) * fold;
+            lanes.partners.push((b, half));
         }
-    };
-    // The exact count of the line through the centre and `q`, and whether another point of it makes
-    // this the wrong place to evaluate it (`skip(j)` for a sample point j on the line).
-    let exact_count = |q: Point, half: Sign, skip: &dyn Fn(usize) -> bool| -> Option<(u32, u32)> {
+    }
+    let used = point_lanes + lanes.partners.len();
+    for (on, &w) in lanes.on[..point_lanes].iter_mut().zip(&d.weights[i + 1..]) {
+        *on = (weight + w) as i32;
+    }
+    lanes.on[point_lanes..used].fill(weight as i32);
+    if d.n as usize == m {
+        count_lanes::<true>(row, &d.weights, i, point_lanes, lanes);
+    } else {
+        count_lanes::<false>(row, &d.weights, i, point_lanes, lanes);
+    }
+    if interior {
+        // In fours, over the lanes in use only.
+        let quads = used.div_ceil(4) * 4;
+        let directions = lanes.ux.chunks_exact(4).zip(lanes.uy.chunks_exact(4));
+        for (area, (ux, uy)) in lanes.area[..quads].chunks_exact_mut(4).zip(directions) {
+            let areas = areas_left_of_lines_through_interior(c, f64x4::from(ux), f64x4::from(uy));
+            area.copy_from_slice(areas.as_array());
+        }
+    }
+
+    // For a lane whose counts are not certified: the weight of the points left of the line through
+    // the centre and `q` and of those on it, among the points whose keys are within one unit of the
+    // lane's (the others are certified and counted already), by the exact comparator; `None` when
+    // another point on the line makes this the wrong place to evaluate it (`skip(j)` for a sample
+    // point j on the line). All the points on the line are among these: collinear directions have
+    // keys at most one unit apart.
+    let exact_count = |lane: usize, q: Point, half: Sign, skip: &dyn Fn(usize) -> bool| -> Option<(u32, u32)> {
+        let key = lanes.key[lane];
         let (mut left, mut on) = (0u32, 0u32);
         for (j, (&r, &w)) in d.points.iter().zip(&d.weights).enumerate() {
-            if j == i || r == q {
+            if j == i || r == q || row[j].abs_diff(key) > 1 {
                 continue;
             }
             let r_half = if j > i { Sign::Positive } else { Sign::Negative };
@@ -133,48 +254,65 @@ fn centre(d: &Distinct, row: &[u32], ramp: &[u32], i: usize, best: &mut Best) {
                 }
             }
         }
-        Some((left, on))
+        Some((lanes.left[lane] as u32 + left, on))
     };
 
-    // Lines to the points after the centre.
-    for j in i + 1..m {
-        let (q, key) = (d.points[j], row[j]);
-        let (mut left, close) = certified_count(row, &d.weights, ramp, i, key);
-        let mut on = weight + d.weights[j];
-        if close > 1 {
-            // A point before the centre on the line, or one after it with a lower index (either way
-            // an index below j): the line is evaluated from there.
-            match exact_count(q, Sign::Positive, &|k| k < j) {
-                Some((l, o)) => (left, on) = (l, on + o),
-                None => continue,
+    let n = f64x4::splat(d.n as f64);
+    for quad in 0..used.div_ceil(4) {
+        let quad_lanes = 4 * quad..(4 * quad + 4).min(used);
+        if interior {
+            // A quad whose counts are all certified and none of whose lines beats the best so far
+            // changes nothing (ties keep the earlier candidate): skipped whole. The test divides
+            // exactly as the fractions table does, so it skips no line that would count.
+            let all = 4 * quad..4 * quad + 4;
+            let left = i32x4::from(&lanes.left[all.clone()]);
+            let on = i32x4::from(&lanes.on[all.clone()]);
+            let uncertain = i32x4::from(&lanes.close[all.clone()]).simd_gt(i32x4::ZERO).to_bitmask();
+            let area = f64x4::from(&lanes.area[all]);
+            let value = f64x4::splat(best.value());
+            let open = area - f64x4::from_i32x4(left) / n;
+            let closed = f64x4::from_i32x4(left + on) / n - area;
+            let beats = (closed.simd_gt(value) | open.simd_gt(value)).to_bitmask();
+            if (uncertain | beats) & ((1 << quad_lanes.len()) - 1) == 0 {
+                continue;
             }
         }
-        evaluate(q, Sign::Positive, key, left, on, Through::Sample);
-    }
-
-    // The single-point candidates.
-    let partners = boundary_partners(c);
-    let partners = partners.as_slice();
-    for (k, &b) in partners.iter().enumerate() {
-        let half = pencil_half(c, b);
-        let key = pencil_key(c, b, half);
-        // An earlier partner with the same direction is the same line.
-        let repeated = partners[..k].iter().any(|&e| {
-            let e_half = pencil_half(c, e);
-            cmp_pencil_keys(pencil_key(c, e, e_half), key).is_none()
-                && cmp_pencil_direction(c, e, e_half, b, half) == Ordering::Equal
-        });
-        if repeated {
-            continue;
-        }
-        let (mut left, close) = certified_count(row, &d.weights, ramp, i, key);
-        if close > 0 {
-            // Any sample point on the line makes it a sample line, evaluated as such.
-            match exact_count(b, half, &|_| true) {
-                Some((l, _)) => left = l,
-                None => continue,
+        for lane in quad_lanes {
+            let (mut left, close) = (lanes.left[lane] as u32, lanes.close[lane]);
+            let (from, to, kinds, on) = if lane < point_lanes {
+                let j = i + 1 + lane;
+                let q = d.points[j];
+                let mut on = lanes.on[lane] as u32;
+                // A point before the centre on the line, or one after it with a lower index (either
+                // way an index below j) evaluates the line from there.
+                if close > 0 {
+                    match exact_count(lane, q, Sign::Positive, &|k| k < j) {
+                        Some((l, o)) => (left, on) = (l, on + o),
+                        None => continue,
+                    }
+                }
+                (c, q, [Through::Sample, Through::Sample], on)
+            } else {
+                let (b, half) = lanes.partners[lane - point_lanes];
+                if close > 0 {
+                    // Any sample point on the line makes it a sample line, evaluated as such.
+                    match exact_count(lane, b, half, &|_| true) {
+                        Some((l, _)) => left = l,
+                        None => continue,
+                    }
+                }
+                // Directed towards the lexicographically later point: the folded direction.
+                if half == Sign::Positive {
+                    (c, b, [Through::Sample, Through::Boundary], weight)
+                } else {
+                    (b, c, [Through::Boundary, Through::Sample], weight)
+                }
+            };
+            if interior {
+                best.offer_with_area(from, to, kinds, left, on, lanes.area[lane]);
+            } else {
+                best.offer(from, to, kinds, left, on);
             }
         }
-        evaluate(b, half, key, left, weight, Through::Boundary);
     }
 }

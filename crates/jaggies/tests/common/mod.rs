@@ -299,3 +299,28 @@ pub fn exact_discrepancy(points: &[Point]) -> Q {
     let _ = Q::one();
     best
 }
+
+/// Three points `c, q1, q2` whose pencil keys seen from `c` differ by exactly one unit while the
+/// exact order of the lines `c–q1`, `c–q2` is the opposite: the case the two-unit certification
+/// margin of the keys exists for. Found by aiming lines at a key just between two integers, where
+/// the rounding of the coordinates decides which way each key rounds.
+pub fn keys_one_unit_apart_in_the_wrong_order(rng: &mut Rng) -> [Point; 3] {
+    use jaggies::predicates::{cmp_pencil_direction, pencil_half, pencil_key};
+    loop {
+        let c = Point::new(0.2 + 0.3 * rng.unit(), 0.2 + 0.3 * rng.unit());
+        let key = (rng.unit() * 4.0e9).floor() + 0.5;
+        let t = key / 2147483647.0 - 1.0; // the pseudo-angle dy / (dx + |dy|) with that key
+        let slope = if t >= 0.0 { t / (1.0 - t) } else { t / (1.0 + t) };
+        let norm = (1.0 + slope * slope).sqrt();
+        let along = |r: f64| Point::new(c.x + r / norm, c.y + r * slope / norm);
+        let (q1, q2) = (along(0.05 + 0.2 * rng.unit()), along(0.05 + 0.2 * rng.unit()));
+        if [q1, q2].iter().any(|q| !(0.0..=1.0).contains(&q.x) || !(0.0..=1.0).contains(&q.y)) {
+            continue;
+        }
+        let (h1, h2) = (pencil_half(c, q1), pencil_half(c, q2));
+        let (k1, k2) = (pencil_key(c, q1, h1), pencil_key(c, q2, h2));
+        if k1.abs_diff(k2) == 1 && cmp_pencil_direction(c, q1, h1, q2, h2) != k1.cmp(&k2) {
+            return [c, q1, q2];
+        }
+    }
+}
