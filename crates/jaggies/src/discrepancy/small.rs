@@ -23,8 +23,8 @@
 //! biased ([`biased_pencil_key`]) and compared eight at a time ([`cmp_pencil_keys_x8`]).
 //!
 //! Lanes are offered to [`Best`] four at a time: a quad whose counts are all certified and none of
-//! whose lines beats the best value so far (tested with the same `k / n` as the fractions table) is
-//! skipped whole, which is most of them once a good candidate has been seen.
+//! whose lines comes within a rounding margin of the best value so far is skipped whole, which is
+//! most of them once a good candidate has been seen.
 //!
 //! A line through several points is evaluated once: from its lexicographically smallest point, and
 //! there by its lowest-index point after the centre. The single-point candidates (weight zero) are
@@ -49,6 +49,13 @@ use wide::{f64x4, i32x4, i32x8};
 /// measured faster on random, jittered and grid sets up to 64 points, about even at 96 to 128
 /// (docs/benchmarks.md).
 pub const SMALL_MAX_POINTS: usize = 64;
+
+/// How far short of the best value a line's value, computed with `k · fl(1/n)` instead of the
+/// table's `fl(k/n)`, must fall for its quad to be skipped. For `k ≤ n` the two fractions differ by
+/// at most `3·2^-53` (three roundings of a value at most 1), and the subtractions from the area add
+/// `2^-53` each: the computed values differ by less than `2.5·ε`, and with `4·ε` (less the rounding
+/// of `best − 4ε` itself) a line that beats the best is never skipped.
+const SKIP_MARGIN: f64 = 4.0 * f64::EPSILON;
 
 /// Lanes are padded to a multiple of this: two 128-bit vectors of `i32`, one 256-bit one, and the
 /// vector loops need no scalar remainder.
@@ -257,21 +264,21 @@ fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &m
         Some((lanes.left[lane] as u32 + left, on))
     };
 
-    let n = f64x4::splat(d.n as f64);
+    let reciprocal = f64x4::splat(1.0 / d.n as f64);
     for quad in 0..used.div_ceil(4) {
         let quad_lanes = 4 * quad..(4 * quad + 4).min(used);
         if interior {
             // A quad whose counts are all certified and none of whose lines beats the best so far
-            // changes nothing (ties keep the earlier candidate): skipped whole. The test divides
-            // exactly as the fractions table does, so it skips no line that would count.
+            // changes nothing (ties keep the earlier candidate): skipped whole, with a margin for the
+            // multiplication that stands in for the table's division (`SKIP_MARGIN`).
             let all = 4 * quad..4 * quad + 4;
             let left = i32x4::from(&lanes.left[all.clone()]);
             let on = i32x4::from(&lanes.on[all.clone()]);
             let uncertain = i32x4::from(&lanes.close[all.clone()]).simd_gt(i32x4::ZERO).to_bitmask();
             let area = f64x4::from(&lanes.area[all]);
-            let value = f64x4::splat(best.value());
-            let open = area - f64x4::from_i32x4(left) / n;
-            let closed = f64x4::from_i32x4(left + on) / n - area;
+            let value = f64x4::splat(best.value() - SKIP_MARGIN);
+            let open = area - f64x4::from_i32x4(left) * reciprocal;
+            let closed = f64x4::from_i32x4(left + on) * reciprocal - area;
             let beats = (closed.simd_gt(value) | open.simd_gt(value)).to_bitmask();
             if (uncertain | beats) & ((1 << quad_lanes.len()) - 1) == 0 {
                 continue;
