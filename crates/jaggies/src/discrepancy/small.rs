@@ -180,6 +180,18 @@ fn count_lanes<const UNIT_WEIGHTS: bool>(
     }
 }
 
+/// The bit mask of the lanes (of four) whose line might beat `best`: with `left` points left of it,
+/// `on` on it and area `area` on the left, value `max(fl(l+o)/n − A, A − fl(l)/n)`, here computed with
+/// `reciprocal = fl(1/n)` and the `SKIP_MARGIN`. Never clear for a lane that beats `best` by the
+/// fractions table; may be set for one that does not.
+#[inline]
+fn may_beat(left: i32x4, on: i32x4, area: f64x4, reciprocal: f64x4, best: f64) -> u32 {
+    let value = f64x4::splat(best - SKIP_MARGIN);
+    let open = area - f64x4::from_i32x4(left) * reciprocal;
+    let closed = f64x4::from_i32x4(left + on) * reciprocal - area;
+    (closed.simd_gt(value) | open.simd_gt(value)).to_bitmask()
+}
+
 fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &mut Lanes, best: &mut Best) {
     let c = d.points[i];
     let m = d.len();
@@ -272,14 +284,10 @@ fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &m
             // changes nothing (ties keep the earlier candidate): skipped whole, with a margin for the
             // multiplication that stands in for the table's division (`SKIP_MARGIN`).
             let all = 4 * quad..4 * quad + 4;
+            let uncertain = i32x4::from(&lanes.close[all.clone()]).simd_gt(i32x4::ZERO).to_bitmask();
             let left = i32x4::from(&lanes.left[all.clone()]);
             let on = i32x4::from(&lanes.on[all.clone()]);
-            let uncertain = i32x4::from(&lanes.close[all.clone()]).simd_gt(i32x4::ZERO).to_bitmask();
-            let area = f64x4::from(&lanes.area[all]);
-            let value = f64x4::splat(best.value() - SKIP_MARGIN);
-            let open = area - f64x4::from_i32x4(left) * reciprocal;
-            let closed = f64x4::from_i32x4(left + on) * reciprocal - area;
-            let beats = (closed.simd_gt(value) | open.simd_gt(value)).to_bitmask();
+            let beats = may_beat(left, on, f64x4::from(&lanes.area[all]), reciprocal, best.value());
             if (uncertain | beats) & ((1 << quad_lanes.len()) - 1) == 0 {
                 continue;
             }
@@ -321,5 +329,58 @@ fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &m
                 best.offer(from, to, kinds, left, on);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::discrepancy::fractions;
+
+    #[test]
+    fn quads_that_might_beat_the_best_are_never_skipped() {
+        // Lines whose value by the fractions table beats the best by a few ulps, or ties it, for
+        // every n up to 64 and every count: `may_beat` must flag every line that beats.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut beating = 0;
+        for n in 1..=64u32 {
+            let table = fractions(n);
+            let reciprocal = f64x4::splat(1.0 / n as f64);
+            for _ in 0..2000 {
+                let mut left = [0i32; 4];
+                let mut on = [0i32; 4];
+                let mut area = [0.0f64; 4];
+                for t in 0..4 {
+                    left[t] = (next() % (n as u64 + 1)) as i32;
+                    on[t] = (next() % (n as u64 + 1 - left[t] as u64)) as i32;
+                    area[t] = (next() >> 11) as f64 / (1u64 << 53) as f64;
+                }
+                // The best sits just below, at or just above one lane's value by the table.
+                let t = (next() % 4) as usize;
+                let value_of = |t: usize| {
+                    let closed = table[(left[t] + on[t]) as usize] - area[t];
+                    let open = area[t] - table[left[t] as usize];
+                    closed.max(open)
+                };
+                let mut best = value_of(t);
+                for _ in 0..next() % 4 {
+                    best = if next() % 2 == 0 { best.next_down() } else { best.next_up() };
+                }
+                let mask = may_beat(i32x4::new(left), i32x4::new(on), f64x4::new(area), reciprocal, best);
+                for (lane, beats) in (0..4).map(|lane| (lane, value_of(lane) > best)) {
+                    if beats {
+                        beating += 1;
+                        assert!(mask & (1 << lane) != 0, "n = {n}, lane {lane}: beats {best} but skipped");
+                    }
+                }
+            }
+        }
+        assert!(beating > 20_000, "{beating} beating lanes");
     }
 }
