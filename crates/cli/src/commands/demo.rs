@@ -264,7 +264,8 @@ pub fn run(args: &Args) -> Result<()> {
             md,
             "- **Discrepancy bounds the error.** With the same pattern in every pixel, a pixel the edge cuts holds the \
              fraction of the pattern in one closed half-plane of the pixel, so its error is at most the pattern's \
-             discrepancy *D* (column *max error ≤ D*; tested on thousands of edges in `crates/render/tests`).\n\
+             discrepancy *D* (column *max error ≤ D*; tested for 24 patterns on 72 random edges, every pixel, \
+             in `crates/render/tests`).\n\
              - **Choosing by discrepancy pays.** Best-of-{} and optimised against random: max error {} and {} against {}, \
              RMSE {} and {} against {}.\n\
              - **Where the grid stands.** On this edge (10° from vertical) the regular grid has the smallest max error, {}, \
