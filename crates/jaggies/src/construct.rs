@@ -1,9 +1,31 @@
 //! Floating-point constructions: quantities that are *measured*, never used to decide.
 //!
-//! The area of the part of the pixel on one side of a line is computed by clipping the unit square:
-//! which corners are on which side is decided exactly by [`orient2d`]; only the crossing points on
-//! the edges whose corners are strictly on opposite sides, and the shoelace sum, are floating point.
-//! The result is within a few units of `2^-53` of the exact area.
+//! # Design note
+//!
+//! *What.* The area of the part of the pixel on one side of a line, three ways: by clipping the unit
+//! square ([`area_left_of`], any line), by a chord whose exit edges are known ([`area_left_of_chord`],
+//! the rotational sweep), and four lines at once through an interior point
+//! ([`areas_left_of_lines_through_interior`], the small-set kernel). Which corners are on which side
+//! is decided exactly by [`orient2d`] (or, in the sweep, by exact events); only crossing points and
+//! shoelace sums are floating point.
+//!
+//! *Finite for every input.* Crossings are computed parameter first, `t = (X − a.x) / dx`, then
+//! `y = a.y + t·dy`, with the direction `(dx, dy)` scaled by a power of two (exactly) so that its
+//! larger component is in `[1, 2)`. A crossing is only needed where the line really meets that edge,
+//! so `|t·dy| ≤ 1` there and nothing overflows, however close the two points are (`5e-324` apart
+//! included); slopes `dy/dx`, which overflow for nearly coincident points, are never formed. The
+//! vector formula takes reciprocals and is only given directions whose larger component is at least
+//! `2^-500` (its callers check); its infinite intermediate values are clamped, never NaN.
+//!
+//! *Error bounds* (`u = 2^-53`, coordinates in `[0, 1]`). A crossing coordinate: the differences,
+//! the division, the product and the sum each round once, relative to quantities at most 1 where the
+//! crossing lies on the edge: within `6u`. [`area_left_of`]: two inexact coordinates enter two cross
+//! products each (`24u`), and the shoelace sum of at most six terms adds at most `48u`: twice the area
+//! within `72u`, the area within `36u`. [`area_left_of_chord`]: within `20u` by the same count.
+//! [`areas_left_of_lines_through_interior`]: the exit parameters within `5u` relative, the clamped
+//! edge terms within `8u`, the chord term within `21u` (chord length at most `√2`): within `23u`.
+//! So every constructed area is within `43u` of the exact one; [`crate::discrepancy`] relies on that
+//! bound (its `VALUE_ERROR`), and the tests compare all three with exact rational areas.
 
 use crate::predicates::{orient2d, Point, Sign};
 use wide::f64x4;
@@ -12,21 +34,39 @@ use wide::f64x4;
 pub const PIXEL_CORNERS: [Point; 4] =
     [Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(1.0, 1.0), Point::new(0.0, 1.0)];
 
-/// Where the line through `a` and `b` crosses pixel edge `edge` (0 bottom, 1 right, 2 top, 3 left).
-/// Only called when the edge's corners are strictly on opposite sides of the line, so the line is
-/// not parallel to the edge and the denominator is exactly non-zero.
+/// `(b − a)` rounded and scaled by a power of two so that its larger component is in `[1, 2)`:
+/// the direction of the line `a → b`, with neither component overflowing a later division.
 #[inline]
-fn edge_crossing(a: Point, b: Point, edge: usize) -> Point {
+fn scaled_direction(a: Point, b: Point) -> (f64, f64) {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let larger = dx.abs().max(dy.abs());
+    debug_assert!(larger > 0.0, "a line needs two distinct points");
+    // Subnormal: scale up by 2^600 first (exact), so that the exponent below is that of a normal.
+    let (dx, dy, larger) =
+        if larger < f64::MIN_POSITIVE { (dx * TWO_TO_600, dy * TWO_TO_600, larger * TWO_TO_600) } else { (dx, dy, larger) };
+    let exponent = ((larger.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+    let scale = f64::from_bits(((1023 - exponent) as u64) << 52);
+    (dx * scale, dy * scale)
+}
+
+const TWO_TO_600: f64 = f64::from_bits((1023 + 600) << 52);
+
+/// Where the line through `a` with (scaled) direction `d` crosses pixel edge `edge` (0 bottom, 1
+/// right, 2 top, 3 left). Only called when the edge's corners are strictly on opposite sides of the
+/// line, so the line meets the edge and is not parallel to it: the denominator is non-zero and the
+/// parameter times the other component is at most 1 in size.
+#[inline]
+fn edge_crossing(a: Point, d: (f64, f64), edge: usize) -> Point {
     match edge {
         0 | 2 => {
             let y = if edge == 0 { 0.0 } else { 1.0 };
-            let x = a.x + (y - a.y) * ((b.x - a.x) / (b.y - a.y));
-            Point::new(x.clamp(0.0, 1.0), y)
+            let t = (y - a.y) / d.1;
+            Point::new((a.x + t * d.0).clamp(0.0, 1.0), y)
         }
         _ => {
             let x = if edge == 1 { 1.0 } else { 0.0 };
-            let y = a.y + (x - a.x) * ((b.y - a.y) / (b.x - a.x));
-            Point::new(x, y.clamp(0.0, 1.0))
+            let t = (x - a.x) / d.0;
+            Point::new(x, (a.y + t * d.1).clamp(0.0, 1.0))
         }
     }
 }
@@ -45,6 +85,7 @@ pub fn clip_pixel_left_of(a: Point, b: Point) -> (usize, [Point; 6]) {
     ];
     let mut polygon = [Point::default(); 6];
     let mut len = 0;
+    let mut direction = None;
     for i in 0..4 {
         let j = (i + 1) % 4;
         if side[i] != Sign::Negative {
@@ -56,7 +97,8 @@ pub fn clip_pixel_left_of(a: Point, b: Point) -> (usize, [Point; 6]) {
             (Sign::Positive, Sign::Negative) | (Sign::Negative, Sign::Positive)
         );
         if crosses {
-            polygon[len] = edge_crossing(a, b, i);
+            let d = *direction.get_or_insert_with(|| scaled_direction(a, b));
+            polygon[len] = edge_crossing(a, d, i);
             len += 1;
         }
     }
@@ -85,7 +127,8 @@ pub enum Edge {
 /// caller has decided (exactly) which edges the forward ray `c + t·u, t > 0` and the backward ray
 /// leave the pixel by. `c` lies strictly inside the pixel and `u.0 ≥ 0`, `u ≠ 0`, so the forward exit
 /// is on the bottom, right or top edge and the backward one on the top, left or bottom edge. When
-/// the line passes through a corner either adjacent edge may be named: both give that corner.
+/// the line passes through a corner either adjacent edge may be named: both give that corner. The
+/// direction must be regular ([`direction_is_regular`]; callers take [`area_left_of`] otherwise).
 ///
 /// The left side is the polygon: forward exit `F`, the corners counter-clockwise from `F`'s edge to
 /// the backward exit's edge, backward exit `B`. Its shoelace sum is
@@ -96,8 +139,11 @@ pub enum Edge {
 #[inline]
 pub fn area_left_of_chord(c: Point, u: (f64, f64), forward: Edge, backward: Edge) -> f64 {
     let (ux, uy) = u;
+    debug_assert!(direction_is_regular(ux, uy), "the chord formula needs a regular direction: {u:?}");
     // Crossings with the four edge lines, clamped into the pixel (for a line along an edge, or
-    // parallel to one, the unused crossings are infinite or NaN and get clamped or never selected).
+    // parallel to one, the unused crossings are infinite and get clamped, never selected). The
+    // slopes are finite for a regular direction (at most 2^1000), and where a crossing is used,
+    // `|(y − c.y)·r| ≤ 1`.
     let s = uy / ux;
     let r = ux / uy;
     // max/min rather than clamp: measured branch mispredictions with clamp, and a NaN becomes 0.
@@ -135,10 +181,12 @@ pub fn area_left_of_chord(c: Point, u: (f64, f64), forward: Edge, backward: Edge
 /// `2A = right + top + (t_f + t_b)·(c × u)`, where `t_f, t_b` are the smaller positive exit
 /// parameters over the two axes. A direction along an axis makes the other axis's parameters and
 /// slope infinite (`1/+0 = +∞` with a positive numerator), never NaN, so the minima and clamps are
-/// right without a case (and the NaN-blind `fast_min`/`fast_max` are safe). Every term is at most
-/// about 2 in size, each with a few roundings, and there is no fused multiply-add: the areas are
-/// the same on every platform and within about `10·2^-53` of the exact areas of the lines through
-/// `c` with directions `u`.
+/// right without a case (and the NaN-blind `fast_min`/`fast_max` are safe). The directions must be
+/// regular ([`direction_is_regular`]): a component within `2^-1000` of zero would overflow its
+/// reciprocal and give a wrong exit parameter. Every term is at most about 2 in size, each with a
+/// few roundings, and there is no fused multiply-add: the areas are the same on every platform and
+/// within `23·2^-53` of the exact areas of the lines through `c` with directions `u` (see the design
+/// note).
 #[inline]
 pub fn areas_left_of_lines_through_interior(c: Point, ux: f64x4, uy: f64x4) -> f64x4 {
     let (zero, one) = (f64x4::ZERO, f64x4::ONE);
@@ -155,6 +203,19 @@ pub fn areas_left_of_lines_through_interior(c: Point, ux: f64x4, uy: f64x4) -> f
     let top = up.select(crossing_top, one - crossing_top);
     f64x4::splat(0.5) * (right + top + (forward + backward) * (cx * uy - cy * ux))
 }
+
+/// Whether the fast formulas ([`area_left_of_chord`], [`areas_left_of_lines_through_interior`]) may
+/// be given the direction `(ux, uy)`: each component is zero or at least `2^-1000` in size. Their
+/// quotients and reciprocals are then at most `2^1000`, so nothing overflows, and an infinite
+/// quotient (a zero component) only ever meets a non-zero factor. A component below that (two
+/// points closer than `2^-1000` in one coordinate, but not equal) goes to [`area_left_of`].
+#[inline]
+pub fn direction_is_regular(ux: f64, uy: f64) -> bool {
+    (ux == 0.0 || ux.abs() >= SMALLEST_REGULAR_COMPONENT) && (uy == 0.0 || uy.abs() >= SMALLEST_REGULAR_COMPONENT)
+}
+
+/// `2^-1000`: see [`direction_is_regular`].
+pub const SMALLEST_REGULAR_COMPONENT: f64 = f64::from_bits((1023 - 1000) << 52);
 
 /// `CORNER_CHAIN[f][b]`: the shoelace sum along the pixel's corners from corner `f + 1` to corner `b`
 /// counter-clockwise. With corners (0,0), (1,0), (1,1), (0,1), the only non-zero steps are

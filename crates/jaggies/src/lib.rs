@@ -9,6 +9,7 @@
 pub mod arrangement;
 pub mod construct;
 pub mod discrepancy;
+pub mod exact;
 pub mod dual;
 pub mod predicates;
 pub mod sample_set;

@@ -394,6 +394,28 @@ pub fn cmp_pencil_keys_x8(other: i32, keys: i32x8) -> (i32x8, i32x8) {
     (earlier, later)
 }
 
+/// The order of the directions of two directed lines `a1 → b1` and `a2 → b2`, each folded into
+/// `(−π/2, π/2]` (`b` lexicographically after `a`): `Less` when the first turns counter-clockwise into
+/// the second, `Equal` when they are parallel. Exact: the sign of `cross(b1 − a1, b2 − a2)`, expanded
+/// into eight products of input coordinates.
+pub fn cmp_folded_directions(a1: Point, b1: Point, a2: Point, b2: Point) -> Ordering {
+    debug_assert!(cmp_lex(a1, b1) == Ordering::Less && cmp_lex(a2, b2) == Ordering::Less, "folded directions");
+    // cross(u, v) = ux·vy − uy·vx with u = b1 − a1, v = b2 − a2.
+    let s = sign_of_sum_of_products(&[
+        (b1.x, b2.y, false),
+        (b1.x, a2.y, true),
+        (a1.x, b2.y, true),
+        (a1.x, a2.y, false),
+        (b1.y, b2.x, true),
+        (b1.y, a2.x, false),
+        (a1.y, b2.x, false),
+        (a1.y, a2.x, true),
+    ]);
+    // Both directions lie in one half-open half-turn, so a positive cross product means the second
+    // is counter-clockwise of the first, that is, later.
+    s.reversed().as_ordering()
+}
+
 /// The order of the dual lines `p*` and `q*` (`p* : y = px·x − py`) at `x = +∞`, from bottom to top:
 /// by slope `px`, then by intercept `−py`.
 #[inline]

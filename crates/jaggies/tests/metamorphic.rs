@@ -1,5 +1,5 @@
 //! Metamorphic properties: the 8 symmetries of the square and any permutation of the input leave
-//! the discrepancy unchanged.
+//! the exact discrepancy unchanged (the rational itself, so its rounding bit for bit).
 //!
 //! Points are snapped to multiples of 2^-40 so that `1 − x` is exact and each symmetry maps the set
 //! to its exact image (for other doubles `1 − x` rounds, and the image is a different set).
@@ -37,16 +37,17 @@ fn symmetries_of_the_square_leave_the_value_unchanged() {
         let n = 1 + rng.below(40) as usize;
         let points: Vec<Point> = generate(&mut rng, family, n).into_iter().map(snap).collect();
         for algorithm in Algorithm::ALL {
-            let reference = discrepancy(&set(&points), algorithm).expect("within the memory limit").value;
+            let reference = discrepancy(&set(&points), algorithm).expect("within the memory limit");
             for (name, f) in SYMMETRIES {
                 let image: Vec<Point> = points.iter().map(|&p| f(p)).collect();
                 let d = discrepancy(&set(&image), algorithm).expect("within the memory limit");
-                assert!(
-                    (d.value - reference).abs() <= 1e-14,
-                    "case {case} ({family:?}) by {algorithm}, {name}: {} vs {reference}\n{}",
-                    d.value,
+                assert_eq!(
+                    exact_of(&d),
+                    exact_of(&reference),
+                    "case {case} ({family:?}) by {algorithm}, {name}\n{}",
                     format_points(&points, None)
                 );
+                assert_eq!(d.value.to_bits(), reference.value.to_bits());
             }
         }
     }
@@ -84,9 +85,12 @@ fn replicating_every_point_leaves_the_value_unchanged() {
         let k = 2 + rng.below(3) as usize;
         let replicated: Vec<Point> = points.iter().flat_map(|&p| std::iter::repeat_n(p, k)).collect();
         for algorithm in Algorithm::ALL {
-            let a = discrepancy(&set(&points), algorithm).expect("within the memory limit").value;
-            let b = discrepancy(&set(&replicated), algorithm).expect("within the memory limit").value;
-            assert!((a - b).abs() <= 1e-15, "case {case} ({family:?}) by {algorithm}: {a} vs {b} with {k} copies");
+            let a = discrepancy(&set(&points), algorithm).expect("within the memory limit");
+            let b = discrepancy(&set(&replicated), algorithm).expect("within the memory limit");
+            assert_eq!(exact_of(&a), exact_of(&b), "case {case} ({family:?}) by {algorithm} with {k} copies");
+            // The same half-plane, with every count multiplied by k.
+            assert_eq!((a.witness.through, a.witness.closed), (b.witness.through, b.witness.closed));
+            assert_eq!(a.witness.count * k as u32, b.witness.count);
         }
     }
 }

@@ -1,76 +1,99 @@
-//! Property tests with fixed seeds: every algorithm agrees with the brute-force oracle on at least
-//! 10,000 generated degenerate sets per run (rational lattices with denominators 2 to 12, duplicates,
-//! points on the pixel's edges and corners, columns at x = 1/2, n from 1 to 40); the brute force
-//! agrees with an exact rational evaluation on small sets; and no half-plane drawn at random beats
-//! the reported value.
+//! Property tests with fixed seeds. Every path (brute, angular, arrangement, the Evaluator) returns
+//! the same result bit for bit (the correctly rounded exact value and the same canonical witness)
+//! on more than 10,000 generated degenerate sets per run: rational lattices with denominators 2 to
+//! 12, duplicates, points on the pixel's edges and corners, columns at x = 1/2, tiny coordinates
+//! (subnormals and points a few ulps apart), n from 1 to 40. On small sets every path agrees with an
+//! exact rational evaluation of the definition (no floating point), including the documented
+//! tie-break of the witness; and no half-plane drawn at random exceeds the exact value.
 
 mod common;
 
 use common::*;
-use jaggies::discrepancy::{brute, discrepancy, Algorithm};
+use jaggies::discrepancy::{brute, discrepancy, Algorithm, Discrepancy};
 use jaggies::text::format_points;
-use jaggies::Point;
-use num_traits::ToPrimitive;
+use jaggies::{Evaluator, Point};
+use std::cmp::Ordering;
 
-fn disagreement(points: &[Point], algorithm: Algorithm) -> Option<String> {
+/// The result of every path on `points`, the brute force first.
+fn every_path(points: &[Point], evaluator: &mut Evaluator) -> Vec<(&'static str, Discrepancy)> {
     let s = set(points);
-    let reference = brute::discrepancy(&s);
-    let d = discrepancy(&s, algorithm).expect("within the memory limit");
-    if (d.value - reference.value).abs() > 1e-12 {
-        return Some(format!("{algorithm} gives {}, brute {}", d.value, reference.value));
+    let mut results = vec![("brute", brute::discrepancy(&s))];
+    for algorithm in [Algorithm::Angular, Algorithm::Arrangement] {
+        results.push((algorithm.name(), discrepancy(&s, algorithm).expect("within the memory limit")));
     }
-    None
+    results.push(("evaluator", evaluator.evaluate(&s)));
+    results
+}
+
+/// The first path whose result is not the brute force's, bit for bit.
+fn disagreement(points: &[Point]) -> Option<String> {
+    let results = every_path(points, &mut Evaluator::new());
+    let reference = results[0].1;
+    results
+        .iter()
+        .find(|(_, d)| *d != reference)
+        .map(|(name, d)| format!("{name} gives {d:?}\nbrute gives {reference:?}"))
 }
 
 #[test]
-fn every_algorithm_agrees_with_brute_on_ten_thousand_degenerate_sets() {
+fn every_path_agrees_with_brute_bit_for_bit_on_ten_thousand_degenerate_sets() {
     let mut rng = Rng::new(0x4a41_4747_4945_5301);
+    let mut evaluator = Evaluator::new();
     let mut cases = 0;
     while cases < 10_200 {
         for family in FAMILIES {
-            let n = 1 + rng.below(40) as usize;
+            // One case in fifty is large enough for the Evaluator's sweep (over 64 distinct points).
+            let n = if cases % 50 == 0 { 65 + rng.below(40) } else { 1 + rng.below(40) } as usize;
             let points = generate(&mut rng, family, n);
-            for algorithm in Algorithm::ALL {
-                if let Some(message) = disagreement(&points, algorithm) {
-                    let small = shrink(points.clone(), |p| disagreement(p, algorithm).is_some());
-                    panic!(
-                        "case {cases} ({family:?}, n = {n}): {message}\nshrunk to {} points:\n{}",
-                        small.len(),
-                        format_points(&small, None)
-                    );
-                }
+            let results = every_path(&points, &mut evaluator);
+            if results.iter().any(|(_, d)| *d != results[0].1) {
+                let small = shrink(points.clone(), |p| disagreement(p).is_some());
+                panic!(
+                    "case {cases} ({family:?}, n = {n}): {}\nshrunk to {} points:\n{}",
+                    disagreement(&small).unwrap_or_default(),
+                    small.len(),
+                    format_points(&small, None)
+                );
             }
-            // The witness of the fast algorithms is checked on every case too.
-            let s = set(&points);
-            for algorithm in Algorithm::ALL {
-                let d = discrepancy(&s, algorithm).expect("within the memory limit");
-                assert_witness_attains(&s, &d, &format!("case {cases} ({family:?}) by {algorithm}"));
-            }
+            assert_witness_attains(&set(&points), &results[0].1, &format!("case {cases} ({family:?})"));
             cases += 1;
         }
     }
 }
 
 #[test]
-fn brute_agrees_with_exact_rational_evaluation_on_small_sets() {
+fn every_path_agrees_with_exact_rational_evaluation_on_small_sets() {
     let mut rng = Rng::new(0x4a41_4747_4945_5302);
-    for case in 0..1200 {
+    let mut evaluator = Evaluator::new();
+    for case in 0..1400 {
         let family = FAMILIES[case % FAMILIES.len()];
         let n = 1 + rng.below(8) as usize;
         let points = generate(&mut rng, family, n);
-        let exact = exact_discrepancy(&points).to_f64().unwrap();
-        let d = brute::discrepancy(&set(&points));
-        assert!(
-            (d.value - exact).abs() <= 1e-15,
-            "case {case} ({family:?}): brute {} vs exact {exact}\n{}",
-            d.value,
-            format_points(&points, None)
-        );
+        let oracle = exact_witness(&points);
+        for (name, d) in every_path(&points, &mut evaluator) {
+            assert_matches_oracle(&oracle, &d, &format!("case {case} ({family:?}) by {name}\n{}", format_points(&points, None)));
+        }
     }
 }
 
-/// The value of the closed and open half-planes left of a → b, recounted and recomputed exactly.
-fn half_plane_values(points: &[Point], a: Point, b: Point) -> [f64; 2] {
+#[test]
+fn tiny_coordinates_on_every_path_against_the_rational_oracle() {
+    // The constructions' hard case: subnormal coordinates, points 5e-324 apart, mixed with 0, ½, 1.
+    // Every path, the Evaluator included, at every scale.
+    let mut rng = Rng::new(0x4a41_4747_4945_5306);
+    let mut evaluator = Evaluator::new();
+    for case in 0..1200 {
+        let n = 1 + rng.below(7) as usize;
+        let points = generate(&mut rng, Family::Tiny, n);
+        let oracle = exact_witness(&points);
+        for (name, d) in every_path(&points, &mut evaluator) {
+            assert_matches_oracle(&oracle, &d, &format!("tiny case {case} by {name}\n{}", format_points(&points, None)));
+        }
+    }
+}
+
+/// The exact values of the closed and open half-planes left of a → b, recounted in rationals.
+fn half_plane_values(points: &[Point], a: Point, b: Point) -> [Q; 2] {
     let n = points.len() as i64;
     let (ax, ay) = qp(a);
     let (bx, by) = qp(b);
@@ -78,28 +101,27 @@ fn half_plane_values(points: &[Point], a: Point, b: Point) -> [f64; 2] {
     for &p in points {
         let (px, py) = qp(p);
         match orient_exact((&ax, &ay), (&bx, &by), (&px, &py)) {
-            std::cmp::Ordering::Greater => left += 1,
-            std::cmp::Ordering::Equal => on += 1,
-            std::cmp::Ordering::Less => {}
+            Ordering::Greater => left += 1,
+            Ordering::Equal => on += 1,
+            Ordering::Less => {}
         }
     }
     let area = area_left_exact(a, b);
-    [
-        (qi(left + on, n) - &area).to_f64().unwrap().abs(),
-        (&area - qi(left, n)).to_f64().unwrap().abs(),
-    ]
+    [qi(left + on, n) - &area, &area - qi(left, n)]
 }
 
 #[test]
-fn no_random_half_plane_beats_the_reported_discrepancy() {
+fn no_random_half_plane_exceeds_the_exact_discrepancy() {
     // An independent check of the candidate set: lines through random points, through a sample
-    // point at a random angle, and through a sample point and a random boundary point.
+    // point at a random angle, and through a sample point and a random boundary point; their exact
+    // values never exceed the reported exact value.
     let mut rng = Rng::new(0x4a41_4747_4945_5303);
     for case in 0..300 {
         let family = FAMILIES[case % FAMILIES.len()];
         let n = 1 + rng.below(12) as usize;
         let points = generate(&mut rng, family, n);
         let d = jaggies::discrepancy::angular::discrepancy(&set(&points));
+        let exact = exact_of(&d);
         for _ in 0..60 {
             let p = points[rng.below(n as u64) as usize];
             let a = match rng.below(3) {
@@ -116,9 +138,8 @@ fn no_random_half_plane_beats_the_reported_discrepancy() {
             }
             for v in half_plane_values(&points, a, b) {
                 assert!(
-                    v <= d.value + 1e-15,
-                    "case {case}: the half-plane left of {a:?} → {b:?} has {v} > {}\n{}",
-                    d.value,
+                    v <= exact,
+                    "case {case}: the half-plane left of {a:?} → {b:?} has {v} > {exact}\n{}",
                     format_points(&points, None)
                 );
             }
@@ -127,58 +148,22 @@ fn no_random_half_plane_beats_the_reported_discrepancy() {
 }
 
 #[test]
-fn the_evaluator_agrees_with_brute_on_ten_thousand_degenerate_sets() {
-    // The Evaluator (the small-set kernel up to 64 distinct points, the sweep above) is the inner
-    // loop of searches: it gets its own run against the oracle, witness included. One evaluator for
-    // all cases, as a search uses it; one case in fifty is large enough for the sweep.
-    let mut rng = Rng::new(0x4a41_4747_4945_5304);
-    let mut evaluator = jaggies::Evaluator::new();
-    let mut cases = 0;
-    while cases < 10_200 {
-        for family in FAMILIES {
-            let n = if cases % 50 == 0 { 65 + rng.below(40) } else { 1 + rng.below(64) } as usize;
-            let points = generate(&mut rng, family, n);
-            let s = set(&points);
-            let d = evaluator.evaluate(&s);
-            let reference = brute::discrepancy(&s);
-            if (d.value - reference.value).abs() > 1e-12 {
-                let small = shrink(points.clone(), |p| {
-                    (jaggies::Evaluator::new().evaluate(&set(p)).value - brute::discrepancy(&set(p)).value).abs() > 1e-12
-                });
-                panic!(
-                    "case {cases} ({family:?}, n = {n}): evaluator {} vs brute {}\nshrunk:\n{}",
-                    d.value,
-                    reference.value,
-                    format_points(&small, None)
-                );
-            }
-            assert_witness_attains(&s, &d, &format!("evaluator case {cases} ({family:?})"));
-            cases += 1;
-        }
-    }
-}
-
-#[test]
-fn near_ties_of_the_pencil_keys_agree_with_brute() {
+fn near_ties_of_the_pencil_keys_agree_with_brute_bit_for_bit() {
     // Sets around three points whose keys are one unit apart in the wrong order (the uncertain path
-    // of every sweep). The points are within about 1e-16 of collinear, so a point put on the wrong
-    // side moves the value by about that much only: these cases check that the uncertain path runs
-    // and agrees, not the width of the margin (the predicate tests check that against rationals).
+    // of every sweep), alone and among a few other points.
     let mut rng = Rng::new(0x4a41_4747_4945_5305);
-    let mut evaluator = jaggies::Evaluator::new();
+    let mut evaluator = Evaluator::new();
     for case in 0..300 {
         let mut points = keys_one_unit_apart_in_the_wrong_order(&mut rng).to_vec();
-        // Alone, and among a few other points.
         if case % 2 == 1 {
             points.extend((0..1 + rng.below(6)).map(|_| Point::new(rng.unit(), rng.unit())));
         }
-        let s = set(&points);
-        let reference = brute::discrepancy(&s).value;
-        let evaluated = evaluator.evaluate(&s).value;
-        let listing = format_points(&points, None);
-        assert!((evaluated - reference).abs() <= 1e-12, "case {case}: evaluator {evaluated}, brute {reference}\n{listing}");
-        for algorithm in [Algorithm::Angular, Algorithm::Arrangement] {
-            assert_eq!(disagreement(&points, algorithm), None, "case {case}\n{listing}");
+        let results = every_path(&points, &mut evaluator);
+        for (name, d) in &results {
+            assert_eq!(*d, results[0].1, "case {case} by {name}\n{}", format_points(&points, None));
+        }
+        if case % 10 == 0 {
+            assert_matches_oracle(&exact_witness(&points), &results[0].1, &format!("near-tie case {case}"));
         }
     }
 }

@@ -1,32 +1,33 @@
 //! Every case of the public vectors (`tests/data/halfplane-public.json`, exact rational values
-//! computed outside this project), for every algorithm, within 1e-12; each witness recounted and its
-//! area recomputed exactly.
+//! computed outside this project), for every path: the exact value as the rational in lowest terms,
+//! the value as its nearest double bit for bit, the same witness from every path, each witness
+//! recounted and its area recomputed exactly.
 
 mod common;
 
 use common::*;
 use jaggies::discrepancy::{discrepancy, Algorithm};
-use num_traits::ToPrimitive;
+use jaggies::Evaluator;
 
 #[test]
-fn public_vectors_every_algorithm() {
+fn public_vectors_every_path_exactly() {
     let vectors = public_vectors();
     assert!(vectors.len() >= 40, "the vectors file should hold all cases, found {}", vectors.len());
+    let mut evaluator = Evaluator::new();
     for v in &vectors {
         let set = set(&v.points);
-        let exact = v.exact.to_f64().unwrap();
-        assert!((exact - v.discrepancy).abs() <= 1e-15, "{}: file's double and rational disagree", v.name);
-        for algorithm in Algorithm::ALL {
-            let d = discrepancy(&set, algorithm).expect("within the memory limit");
-            assert!(
-                (d.value - v.discrepancy).abs() <= 1e-12,
-                "{} by {algorithm}: got {}, expected {} ({})",
-                v.name,
-                d.value,
-                v.discrepancy,
-                v.exact
-            );
-            assert_witness_attains(&set, &d, &format!("{} by {algorithm}", v.name));
+        assert_eq!(rounded(&v.exact).to_bits(), v.discrepancy.to_bits(), "{}: the file's double is not its rational's", v.name);
+        let mut results: Vec<(String, jaggies::Discrepancy)> = Algorithm::ALL
+            .into_iter()
+            .map(|a| (a.name().to_string(), discrepancy(&set, a).expect("within the memory limit")))
+            .collect();
+        results.push(("evaluator".into(), evaluator.evaluate(&set)));
+        for (name, d) in &results {
+            assert_eq!(d.value.to_bits(), v.discrepancy.to_bits(), "{} by {name}: {} instead of {}", v.name, d.value, v.discrepancy);
+            assert_eq!(exact_of(d), v.exact, "{} by {name}", v.name);
+            assert_eq!(d.exact().to_string(), format!("{}/{}", v.exact.numer(), v.exact.denom()), "{} by {name}", v.name);
+            assert_eq!(d, &results[0].1, "{} by {name}: not the same result as {}", v.name, results[0].0);
+            assert_witness_attains(&set, d, &format!("{} by {name}", v.name));
         }
     }
 }

@@ -46,8 +46,8 @@
 //! strict maximum in a fixed order (centres in lexicographic order, lines in sweep order), which is
 //! what any splitting merged left to right gives, so it does not depend on the number of threads.
 
-use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
-use crate::construct::{area_left_of_chord, Edge};
+use super::{boundary_partners, distinct, fractions, Best, Contender, Discrepancy, Through};
+use crate::construct::{area_left_of, area_left_of_chord, direction_is_regular, Edge};
 use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
 use crate::sample_set::{Distinct, SampleSet};
 use rayon::prelude::*;
@@ -78,6 +78,8 @@ pub(crate) struct Scratch {
     candidates: Vec<Candidate>,
     /// Construct every area (tests compare this with the pruned sweep).
     no_pruning: bool,
+    /// The contenders' allocation, kept between evaluations.
+    contenders: Vec<Contender>,
 }
 
 /// A line through the centre to evaluate: the entry of one point on it (the representative: a
@@ -111,17 +113,19 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
         )
         .map(|(_, best)| best)
         .reduce(|| Best::new(&fractions), Best::merge)
-        .finish()
+        .finish(&d)
 }
 
 /// Sequential, with caller-provided buffers (`weights` from [`weights_with_partners`]): the inner
 /// loop of searches that evaluate many small sets.
 pub(crate) fn discrepancy_of_distinct(d: &Distinct, fractions: &[f64], weights: &[u32], scratch: &mut Scratch) -> Discrepancy {
-    let mut best = Best::new(fractions);
+    let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
     for i in 0..d.len() {
         sweep(d, weights, i, scratch, &mut best);
     }
-    best.finish()
+    let (discrepancy, buffer) = best.finish_keeping_buffer(d);
+    scratch.contenders = buffer;
+    discrepancy
 }
 
 /// The multiplicities of the distinct points followed by six zeros, the weights of a centre's
@@ -409,7 +413,7 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
     debug_assert_eq!(weights.len(), m + 6, "weights of the points, then zeros for partners");
     let partners = boundary_partners(centre);
     let pencil = Pencil { d, centre, partners: partners.as_slice() };
-    let Scratch { order, unsorted, bucket_counts, candidates, no_pruning } = scratch;
+    let Scratch { order, unsorted, bucket_counts, candidates, no_pruning, .. } = scratch;
 
     // Every other point and every partner, with its key and side; the points after the centre are
     // the ones left of the starting direction. The distinct points are in lexicographic order, so
@@ -523,8 +527,15 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
         });
         if !prunable {
             // Directed towards the later point: its direction is the folded one, `u.0 ≥ 0`.
-            let (forward, backward) = corners.exits(q, half_of(c.entry), key);
-            let area = area_left_of_chord(centre, (to.x - from.x, to.y - from.y), forward, backward);
+            let u = (to.x - from.x, to.y - from.y);
+            let area = if direction_is_regular(u.0, u.1) {
+                let (forward, backward) = corners.exits(q, half_of(c.entry), key);
+                area_left_of_chord(centre, u, forward, backward)
+            } else {
+                // A direction with a component within 2^-1000 of zero (but not zero): the general
+                // clipping, which has no quotient to overflow.
+                area_left_of(from, to)
+            };
             best.offer_with_area(from, to, kinds, c.left, c.on, area);
             last_area = Some((area, key));
         }

@@ -62,5 +62,5 @@ pub fn discrepancy(set: &SampleSet, memory_limit: usize) -> Result<Discrepancy, 
             best.offer(p, b, [Through::Sample, Through::Boundary], left, on);
         }
     }
-    Ok(best.finish())
+    Ok(best.finish(&d))
 }

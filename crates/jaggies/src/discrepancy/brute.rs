@@ -40,5 +40,5 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
             best.offer(p, b, [Through::Sample, Through::Boundary], left, on);
         }
     }
-    best.finish()
+    best.finish(&d)
 }

@@ -36,8 +36,10 @@ pub mod check;
 pub mod small;
 
 use crate::construct::area_left_of;
-use crate::predicates::Point;
+use crate::exact::{line_values, ExactValue};
+use crate::predicates::{cmp_folded_directions, cmp_lex, orient2d, Point, Sign};
 use crate::sample_set::{Distinct, SampleSet};
+use std::cmp::Ordering;
 use std::fmt;
 use std::str::FromStr;
 
@@ -95,35 +97,53 @@ pub enum Side {
     Right,
 }
 
-/// A half-plane that attains the discrepancy.
+/// A half-plane that attains the discrepancy, in its canonical form: the boundary line is given by
+/// two exact points on it, the lexicographically first (`through[0]`, smaller `x`, then smaller `y`)
+/// and a later one, and the half-plane is the side to the left of `through[0] → through[1]`. When two
+/// or more samples lie on the line, the points are the two lexicographically smallest of them;
+/// otherwise they are the one sample and its first single-point partner on the line
+/// ([`boundary_partners`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Witness {
-    /// Two distinct exact points on the boundary line.
+    /// Two distinct exact points on the boundary line, in lexicographic order.
     pub through: [Point; 2],
     pub kinds: [Through; 2],
     /// The half-plane is this side of the directed line `through[0] → through[1]`.
     pub side: Side,
     /// Whether the points on the line belong to the half-plane.
     pub closed: bool,
-    /// `area(h ∩ U)`, a construction.
+    /// `area(h ∩ U)`, the exact area correctly rounded.
     pub area: f64,
     /// The number of sample points in the half-plane, with multiplicity.
     pub count: u32,
 }
 
 impl Witness {
-    /// `|area − count/n|`.
-    pub fn value(&self, n: u32) -> f64 {
-        (self.count as f64 / n as f64 - self.area).abs()
+    /// The exact value `|count/n − area|` of this half-plane (with its exact area).
+    pub fn exact_value(&self, n: u32) -> ExactValue {
+        let values = line_values(self.through[0], self.through[1], self.count, 0, n);
+        if self.closed {
+            values.closed
+        } else {
+            values.open
+        }
     }
 }
 
 /// The discrepancy of a sample set and a half-plane attaining it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Discrepancy {
+    /// The exact discrepancy, correctly rounded to the nearest double (ties to even).
     pub value: f64,
     pub n: u32,
     pub witness: Witness,
+}
+
+impl Discrepancy {
+    /// The exact discrepancy as a rational number (recomputed exactly from the witness).
+    pub fn exact(&self) -> ExactValue {
+        self.witness.exact_value(self.n)
+    }
 }
 
 /// The exact half-plane discrepancy by the chosen algorithm. `Arrangement` uses
@@ -192,15 +212,63 @@ pub fn boundary_partners(p: Point) -> Partners {
     partners
 }
 
-/// The best candidate seen so far. Ties keep the earlier candidate, so that a fixed evaluation order
-/// gives a fixed witness whatever the number of threads.
+/// Every candidate value a path computes in floating point, `fl(k/n) − area` or `area − fl(k/n)`
+/// with a constructed area, is within this of the exact value. The constructions are within `43ε`
+/// of the exact area (`ε = 2^-53`; the bounds are derived in [`crate::construct`]), the fraction
+/// within `ε/2`, the subtraction within `ε/2`: `44ε` in all. `2^-45 = 256ε` leaves a factor of 5.
+pub(crate) const VALUE_ERROR: f64 = 1.0 / (1u64 << 45) as f64;
+
+/// How far below the largest float value a line's float value may be and still attain the exact
+/// maximum: two [`VALUE_ERROR`]s, and half of one more for the rounding of `largest − margin`.
+pub(crate) const CONTENDER_MARGIN: f64 = 2.5 * VALUE_ERROR;
+
+/// A line that may attain the exact maximum: its two exact points, its counts and its float value.
 #[derive(Clone, Copy, Debug)]
+pub(crate) struct Contender {
+    a: Point,
+    b: Point,
+    kinds: [Through; 2],
+    left: u32,
+    on: u32,
+    /// The larger of the line's two float values.
+    value: f64,
+}
+
+impl Contender {
+    /// The same line directed from its lexicographically smaller point: the left side becomes the
+    /// right one, so the points strictly left are the others.
+    fn folded(self, n: u32) -> Contender {
+        if cmp_lex(self.a, self.b) == Ordering::Greater {
+            Contender { a: self.b, b: self.a, kinds: [self.kinds[1], self.kinds[0]], left: n - self.left - self.on, ..self }
+        } else {
+            self
+        }
+    }
+}
+
+/// The candidates seen so far that may attain the maximum, and the largest float value.
+///
+/// Every path offers every candidate line (or proves, with [`Best::cannot_improve`], that it cannot
+/// come within [`CONTENDER_MARGIN`] of the largest value). Lines within the margin of the largest
+/// float value are kept as contenders; [`Best::finish`] evaluates them exactly ([`line_values`]),
+/// takes the exact maximum, rounds it correctly, and breaks ties by the intrinsic order of
+/// [`precedes`]. The result therefore depends neither on the order of the offers nor on how they
+/// were split among threads, and every path that offers the same lines gives the same result, bit
+/// for bit, witness included.
+#[derive(Debug)]
 pub(crate) struct Best<'a> {
     n: u32,
     /// `fractions[k] = k / n`, correctly rounded, built once per evaluation ([`fractions`]).
     fractions: &'a [f64],
+    /// The largest float value offered (−∞ before the first).
     value: f64,
-    witness: Option<Witness>,
+    /// `value − CONTENDER_MARGIN`: offers below it are dropped.
+    threshold: f64,
+    contenders: Vec<Contender>,
+    /// The length at which the contenders are next filtered against the threshold.
+    compact_at: usize,
+    /// Candidates whose constructed area was not finite: an internal error, reported by `finish`.
+    non_finite: u64,
 }
 
 /// The table of `k / n` for `k = 0..=n`.
@@ -210,7 +278,21 @@ pub(crate) fn fractions(n: u32) -> Vec<f64> {
 
 impl<'a> Best<'a> {
     pub(crate) fn new(fractions: &'a [f64]) -> Best<'a> {
-        Best { n: (fractions.len() - 1) as u32, fractions, value: f64::NEG_INFINITY, witness: None }
+        Best::with_buffer(fractions, Vec::new())
+    }
+
+    /// As [`Best::new`], reusing `buffer`'s allocation for the contenders.
+    pub(crate) fn with_buffer(fractions: &'a [f64], mut buffer: Vec<Contender>) -> Best<'a> {
+        buffer.clear();
+        Best {
+            n: (fractions.len() - 1) as u32,
+            fractions,
+            value: f64::NEG_INFINITY,
+            threshold: f64::NEG_INFINITY,
+            contenders: buffer,
+            compact_at: 16,
+            non_finite: 0,
+        }
     }
 
     /// Evaluates the line `a → b` with `left` sample points strictly to its left and `on` on it.
@@ -219,19 +301,22 @@ impl<'a> Best<'a> {
         self.offer_with_area(a, b, kinds, left, on, area_left_of(a, b));
     }
 
-    /// The largest value offered so far (−∞ before the first).
+    /// Offers below this are dropped: no line whose float value is below it attains the maximum.
     #[inline]
-    pub(crate) fn value(&self) -> f64 {
-        self.value
+    pub(crate) fn threshold(&self) -> f64 {
+        self.threshold
     }
 
     /// As [`Best::offer`], with the area of the left side already constructed.
     #[inline]
     pub(crate) fn offer_with_area(&mut self, a: Point, b: Point, kinds: [Through; 2], left: u32, on: u32, area: f64) {
+        debug_assert!(area.is_finite(), "a constructed area is not finite: {area} for {a:?} → {b:?}");
         let closed = self.fractions[(left + on) as usize] - area;
         let open = area - self.fractions[left as usize];
-        if closed > self.value || open > self.value {
-            self.record(a, b, kinds, left, on, area, closed, open);
+        if closed >= self.threshold || open >= self.threshold {
+            self.record(a, b, kinds, left, on, area, closed.max(open));
+        } else if area.is_nan() {
+            self.non_finite += 1;
         }
     }
 
@@ -239,41 +324,139 @@ impl<'a> Best<'a> {
     #[cold]
     #[inline(never)]
     #[allow(clippy::too_many_arguments)]
-    fn record(&mut self, a: Point, b: Point, kinds: [Through; 2], left: u32, on: u32, area: f64, closed: f64, open: f64) {
-        // Closed first: on a tie between the two values of one line, the closed half-plane is kept.
-        if closed > self.value {
-            self.value = closed;
-            self.witness =
-                Some(Witness { through: [a, b], kinds, side: Side::Left, closed: true, area, count: left + on });
+    fn record(&mut self, a: Point, b: Point, kinds: [Through; 2], left: u32, on: u32, area: f64, value: f64) {
+        if !area.is_finite() {
+            self.non_finite += 1;
+            return;
         }
-        if open > self.value {
-            self.value = open;
-            self.witness =
-                Some(Witness { through: [a, b], kinds, side: Side::Left, closed: false, area, count: left });
+        if value > self.value {
+            self.value = value;
+            self.threshold = value - CONTENDER_MARGIN;
+        }
+        self.contenders.push(Contender { a, b, kinds, left, on, value });
+        if self.contenders.len() >= self.compact_at {
+            self.compact();
         }
     }
 
-    /// True when a line with these counts cannot strictly beat the best so far, for any area in
-    /// `[area_low, area_high]`: then its area need not be constructed, and skipping it changes
-    /// nothing, not even the witness (ties keep the earlier candidate).
+    /// Drops the contenders the threshold has passed.
+    fn compact(&mut self) {
+        let threshold = self.threshold;
+        self.contenders.retain(|c| c.value >= threshold);
+        self.compact_at = (2 * self.contenders.len()).max(16);
+    }
+
+    /// True when a line with these counts cannot come within the margin of the best so far, for
+    /// any area in `[area_low, area_high]`: then its area need not be constructed, and skipping it
+    /// changes nothing.
     #[inline]
     pub(crate) fn cannot_improve(&self, left: u32, on: u32, area_low: f64, area_high: f64) -> bool {
-        self.fractions[(left + on) as usize] - area_low <= self.value
-            && area_high - self.fractions[left as usize] <= self.value
+        self.fractions[(left + on) as usize] - area_low < self.threshold
+            && area_high - self.fractions[left as usize] < self.threshold
     }
 
-    /// The better of two; `self` on ties.
-    pub(crate) fn merge(self, other: Best<'a>) -> Best<'a> {
+    /// Both sets of offers together.
+    pub(crate) fn merge(mut self, mut other: Best<'a>) -> Best<'a> {
         if other.value > self.value {
-            other
-        } else {
-            self
+            std::mem::swap(&mut self, &mut other);
         }
+        self.non_finite += other.non_finite;
+        let threshold = self.threshold;
+        self.contenders.extend(other.contenders.into_iter().filter(|c| c.value >= threshold));
+        self
     }
 
-    pub(crate) fn finish(self) -> Discrepancy {
-        let witness = self.witness.expect("every sample set has at least one candidate line");
-        Discrepancy { value: self.value, n: self.n, witness }
+    /// The exact maximum over everything offered, correctly rounded, with its canonical witness.
+    /// `d` holds the distinct points the lines were drawn through.
+    pub(crate) fn finish(self, d: &Distinct) -> Discrepancy {
+        self.finish_keeping_buffer(d).0
+    }
+
+    /// As [`Best::finish`], handing back the contenders' allocation for reuse.
+    pub(crate) fn finish_keeping_buffer(mut self, d: &Distinct) -> (Discrepancy, Vec<Contender>) {
+        assert!(
+            self.non_finite == 0,
+            "internal error: {} candidate line(s) had a non-finite constructed area; the result would be wrong \
+             (please report the input)",
+            self.non_finite
+        );
+        self.compact();
+        let n = self.n;
+        let mut chosen: Option<Chosen> = None;
+        for contender in &self.contenders {
+            let c = contender.folded(n);
+            let values = line_values(c.a, c.b, c.left, c.on, n);
+            // Closed first: on one line, the closed half-plane precedes the open one.
+            let area = values.area;
+            for (value, closed) in [(values.closed, true), (values.open, false)] {
+                let better = match &chosen {
+                    None => true,
+                    Some(best) => match value.cmp(&best.value) {
+                        Ordering::Greater => true,
+                        Ordering::Less => false,
+                        Ordering::Equal => precedes((c, closed), (best.line, best.closed)),
+                    },
+                };
+                if better {
+                    chosen = Some(Chosen { value, line: c, closed, area: area.clone() });
+                }
+            }
+        }
+        let chosen = chosen.expect("every sample set has at least one candidate line");
+        let (through, kinds) = canonical_points(d, chosen.line.a, chosen.line.b);
+        let count = if chosen.closed { chosen.line.left + chosen.line.on } else { chosen.line.left };
+        let witness =
+            Witness { through, kinds, side: Side::Left, closed: chosen.closed, area: chosen.area.to_f64(), count };
+        let discrepancy = Discrepancy { value: chosen.value.to_f64(), n, witness };
+        (discrepancy, self.contenders)
+    }
+}
+
+/// The best contender so far in [`Best::finish`].
+struct Chosen {
+    value: ExactValue,
+    line: Contender,
+    closed: bool,
+    area: ExactValue,
+}
+
+/// The tie-break among half-planes of equal exact value: by the direction of the boundary line,
+/// folded into `(−π/2, π/2]`, counter-clockwise from straight down; parallel lines from right to
+/// left (seen along their direction); on one line, closed before open. An order of the half-planes
+/// themselves, whatever points describe them, decided exactly.
+fn precedes(first: (Contender, bool), second: (Contender, bool)) -> bool {
+    let ((c1, closed1), (c2, closed2)) = (first, second);
+    match cmp_folded_directions(c1.a, c1.b, c2.a, c2.b) {
+        Ordering::Less => true,
+        Ordering::Greater => false,
+        // Parallel: the first is right of the second when it lies right of the second's line.
+        Ordering::Equal => match orient2d(c2.a, c2.b, c1.a) {
+            Sign::Negative => true,
+            Sign::Positive => false,
+            Sign::Zero => closed1 && !closed2,
+        },
+    }
+}
+
+/// The canonical two points of the line `a → b` (folded; see [`Witness`]).
+fn canonical_points(d: &Distinct, a: Point, b: Point) -> ([Point; 2], [Through; 2]) {
+    // The distinct points are in lexicographic order: the first two found on the line are the two
+    // smallest.
+    let mut on_line = d.points.iter().copied().filter(|&p| orient2d(a, b, p) == Sign::Zero);
+    let first = on_line.next().expect("every candidate line passes through a sample point");
+    if let Some(second) = on_line.next() {
+        return ([first, second], [Through::Sample, Through::Sample]);
+    }
+    let partner = boundary_partners(first)
+        .as_slice()
+        .iter()
+        .copied()
+        .find(|&q| orient2d(a, b, q) == Sign::Zero)
+        .expect("a line through one sample is one of its single-point candidates");
+    if cmp_lex(first, partner) == Ordering::Less {
+        ([first, partner], [Through::Sample, Through::Boundary])
+    } else {
+        ([partner, first], [Through::Boundary, Through::Sample])
     }
 }
 

@@ -35,8 +35,8 @@
 //! *Complexity.* `O(m²)` per centre, `O(m³)` in all, with a small constant: for `m` up to 64 it
 //! beats the `O(m² log m)` sweep ([`SMALL_MAX_POINTS`], measured in docs/benchmarks.md).
 
-use super::{boundary_partners, Best, Discrepancy, Through};
-use crate::construct::areas_left_of_lines_through_interior;
+use super::{boundary_partners, Best, Contender, Discrepancy, Through};
+use crate::construct::{areas_left_of_lines_through_interior, direction_is_regular};
 use crate::predicates::{
     biased_pencil_key, cmp_pencil_direction, cmp_pencil_keys, cmp_pencil_keys_x8, pencil_half, pencil_key,
     pencil_key_of_folded, Point, Sign,
@@ -50,11 +50,12 @@ use wide::{f64x4, i32x4, i32x8};
 /// (docs/benchmarks.md).
 pub const SMALL_MAX_POINTS: usize = 64;
 
-/// How far short of the best value a line's value, computed with `k · fl(1/n)` instead of the
-/// table's `fl(k/n)`, must fall for its quad to be skipped. For `k ≤ n` the two fractions differ by
-/// at most `3·2^-53` (three roundings of a value at most 1), and the subtractions from the area add
-/// `2^-53` each: the computed values differ by less than `2.5·ε`, and with `4·ε` (less the rounding
-/// of `best − 4ε` itself) a line that beats the best is never skipped.
+/// How far short of the threshold ([`Best::threshold`]) a line's value, computed with `k · fl(1/n)`
+/// instead of the table's `fl(k/n)`, must fall for its quad to be skipped. For `k ≤ n` the two
+/// fractions differ by at most `3·2^-53` (three roundings of a value at most 1), and the
+/// subtractions from the area add `2^-53` each: the computed values differ by less than `2.5·ε`, and
+/// with `4·ε` (less the rounding of `threshold − 4ε` itself) a line that reaches the threshold is
+/// never skipped.
 const SKIP_MARGIN: f64 = 4.0 * f64::EPSILON;
 
 /// Lanes are padded to a multiple of this: two 128-bit vectors of `i32`, one 256-bit one, and the
@@ -70,6 +71,8 @@ pub(crate) struct SmallScratch {
     xs: Vec<f64>,
     ys: Vec<f64>,
     lanes: Lanes,
+    /// The contenders' allocation, kept between evaluations.
+    contenders: Vec<Contender>,
 }
 
 /// One centre's candidate lines, one entry per lane.
@@ -113,7 +116,7 @@ impl Lanes {
 /// The exact half-plane discrepancy of a small set.
 pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch) -> Discrepancy {
     let m = d.len();
-    let SmallScratch { keys, xs, ys, lanes } = scratch;
+    let SmallScratch { keys, xs, ys, lanes, contenders } = scratch;
     xs.clear();
     ys.clear();
     xs.extend(d.points.iter().map(|p| p.x));
@@ -130,11 +133,13 @@ pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallSc
             keys[j * m + i] = keys[i * m + j];
         }
     }
-    let mut best = Best::new(fractions);
+    let mut best = Best::with_buffer(fractions, std::mem::take(contenders));
     for i in 0..m {
         centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, lanes, &mut best);
     }
-    best.finish()
+    let (discrepancy, buffer) = best.finish_keeping_buffer(d);
+    *contenders = buffer;
+    discrepancy
 }
 
 /// For every lane, the weight of the other points certified left of its line, and how many keys
@@ -180,23 +185,24 @@ fn count_lanes<const UNIT_WEIGHTS: bool>(
     }
 }
 
-/// The bit mask of the lanes (of four) whose line might beat `best`: with `left` points left of it,
-/// `on` on it and area `area` on the left, value `max(fl(l+o)/n − A, A − fl(l)/n)`, here computed with
-/// `reciprocal = fl(1/n)` and the `SKIP_MARGIN`. Never clear for a lane that beats `best` by the
+/// The bit mask of the lanes (of four) whose line might reach `threshold`: with `left` points left
+/// of it, `on` on it and area `area` on the left, value `max(fl(l+o)/n − A, A − fl(l)/n)`, here
+/// computed with `reciprocal = fl(1/n)` and the `SKIP_MARGIN`; and of the lanes whose area is NaN
+/// (which [`Best::offer_with_area`] reports). Never clear for a lane that reaches `threshold` by the
 /// fractions table; may be set for one that does not.
 #[inline]
-fn may_beat(left: i32x4, on: i32x4, area: f64x4, reciprocal: f64x4, best: f64) -> u32 {
-    let value = f64x4::splat(best - SKIP_MARGIN);
+fn may_reach(left: i32x4, on: i32x4, area: f64x4, reciprocal: f64x4, threshold: f64) -> u32 {
+    let value = f64x4::splat(threshold - SKIP_MARGIN);
     let open = area - f64x4::from_i32x4(left) * reciprocal;
     let closed = f64x4::from_i32x4(left + on) * reciprocal - area;
-    (closed.simd_gt(value) | open.simd_gt(value)).to_bitmask()
+    (closed.simd_gt(value) | open.simd_gt(value) | area.simd_ne(area)).to_bitmask()
 }
+
 
 fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &mut Lanes, best: &mut Best) {
     let c = d.points[i];
     let m = d.len();
     let weight = d.weights[i];
-    let interior = c.x > 0.0 && c.x < 1.0 && c.y > 0.0 && c.y < 1.0;
 
     // The lanes: lines to the points after the centre, then the single-point candidates.
     let partners = boundary_partners(c);
@@ -229,6 +235,11 @@ fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &m
         }
     }
     let used = point_lanes + lanes.partners.len();
+    // On the pixel's boundary the vector formula's chords degenerate, and a direction component
+    // within 2^-1000 of zero (but not zero) would overflow its reciprocals: such centres use the
+    // general clipping.
+    let regular = lanes.ux[..used].iter().zip(&lanes.uy[..used]).all(|(&x, &y)| direction_is_regular(x, y));
+    let interior = c.x > 0.0 && c.x < 1.0 && c.y > 0.0 && c.y < 1.0 && regular;
     for (on, &w) in lanes.on[..point_lanes].iter_mut().zip(&d.weights[i + 1..]) {
         *on = (weight + w) as i32;
     }
@@ -280,14 +291,14 @@ fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &m
     for quad in 0..used.div_ceil(4) {
         let quad_lanes = 4 * quad..(4 * quad + 4).min(used);
         if interior {
-            // A quad whose counts are all certified and none of whose lines beats the best so far
-            // changes nothing (ties keep the earlier candidate): skipped whole, with a margin for the
-            // multiplication that stands in for the table's division (`SKIP_MARGIN`).
+            // A quad whose counts are all certified and none of whose lines reaches the threshold
+            // changes nothing: skipped whole, with a margin for the multiplication that stands in
+            // for the table's division (`SKIP_MARGIN`).
             let all = 4 * quad..4 * quad + 4;
             let uncertain = i32x4::from(&lanes.close[all.clone()]).simd_gt(i32x4::ZERO).to_bitmask();
             let left = i32x4::from(&lanes.left[all.clone()]);
             let on = i32x4::from(&lanes.on[all.clone()]);
-            let beats = may_beat(left, on, f64x4::from(&lanes.area[all]), reciprocal, best.value());
+            let beats = may_reach(left, on, f64x4::from(&lanes.area[all]), reciprocal, best.threshold());
             if (uncertain | beats) & ((1 << quad_lanes.len()) - 1) == 0 {
                 continue;
             }
@@ -338,9 +349,10 @@ mod tests {
     use crate::discrepancy::fractions;
 
     #[test]
-    fn quads_that_might_beat_the_best_are_never_skipped() {
-        // Lines whose value by the fractions table beats the best by a few ulps, or ties it, for
-        // every n up to 64 and every count: `may_beat` must flag every line that beats.
+    fn lanes_that_reach_the_threshold_are_never_skipped() {
+        // Lines whose value by the fractions table is a few ulps above, at or below the threshold,
+        // for every n up to 64 and every count: `may_reach` must flag every line that reaches it,
+        // and every lane whose area is NaN.
         let mut state = 0x2545_f491_4f6c_dd1du64;
         let mut next = || {
             state ^= state << 13;
@@ -348,7 +360,7 @@ mod tests {
             state ^= state << 17;
             state
         };
-        let mut beating = 0;
+        let mut reaching = 0;
         for n in 1..=64u32 {
             let table = fractions(n);
             let reciprocal = f64x4::splat(1.0 / n as f64);
@@ -361,26 +373,29 @@ mod tests {
                     on[t] = (next() % (n as u64 + 1 - left[t] as u64)) as i32;
                     area[t] = (next() >> 11) as f64 / (1u64 << 53) as f64;
                 }
-                // The best sits just below, at or just above one lane's value by the table.
+                // The threshold sits just below, at or just above one lane's value by the table.
                 let t = (next() % 4) as usize;
                 let value_of = |t: usize| {
                     let closed = table[(left[t] + on[t]) as usize] - area[t];
                     let open = area[t] - table[left[t] as usize];
                     closed.max(open)
                 };
-                let mut best = value_of(t);
+                let mut threshold = value_of(t);
                 for _ in 0..next() % 4 {
-                    best = if next() % 2 == 0 { best.next_down() } else { best.next_up() };
+                    threshold = if next() % 2 == 0 { threshold.next_down() } else { threshold.next_up() };
                 }
-                let mask = may_beat(i32x4::new(left), i32x4::new(on), f64x4::new(area), reciprocal, best);
-                for (lane, beats) in (0..4).map(|lane| (lane, value_of(lane) > best)) {
-                    if beats {
-                        beating += 1;
-                        assert!(mask & (1 << lane) != 0, "n = {n}, lane {lane}: beats {best} but skipped");
+                let mask = may_reach(i32x4::new(left), i32x4::new(on), f64x4::new(area), reciprocal, threshold);
+                for (lane, reaches) in (0..4).map(|lane| (lane, value_of(lane) >= threshold)) {
+                    if reaches {
+                        reaching += 1;
+                        assert!(mask & (1 << lane) != 0, "n = {n}, lane {lane}: reaches {threshold} but skipped");
                     }
                 }
             }
         }
-        assert!(beating > 20_000, "{beating} beating lanes");
+        assert!(reaching > 20_000, "{reaching} lanes at or above the threshold");
+        let nan = f64x4::new([0.25, f64::NAN, 0.5, 0.5]);
+        let mask = may_reach(i32x4::splat(0), i32x4::splat(0), nan, f64x4::splat(1.0), 2.0);
+        assert_eq!(mask, 0b10, "a NaN area is flagged (and only it: no value reaches 2)");
     }
 }

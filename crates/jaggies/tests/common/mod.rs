@@ -7,7 +7,7 @@ use jaggies::discrepancy::{check, Discrepancy, Side};
 use jaggies::{Point, SampleSet};
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{Signed, Zero};
 use std::cmp::Ordering;
 
 pub type Q = BigRational;
@@ -79,21 +79,18 @@ pub fn witness_value_exact(set: &SampleSet, d: &Discrepancy) -> Q {
     value.abs()
 }
 
-/// Checks a reported discrepancy against its own witness: the recounted, exactly recomputed value of
-/// the witness half-plane must be the reported value (up to the rounding of the area).
+/// Checks a reported discrepancy against its own witness, exactly: the recounted, exactly recomputed
+/// value of the witness half-plane (in the tests' rationals) is the reported exact value, the
+/// reported double is its rounding, and the witness's area is its exact area rounded.
 pub fn assert_witness_attains(set: &SampleSet, d: &Discrepancy, context: &str) {
-    let exact = witness_value_exact(set, d).to_f64().unwrap();
-    assert!(
-        (exact - d.value).abs() <= 1e-14,
-        "{context}: witness recomputes to {exact}, reported {}: {:?}",
-        d.value,
-        d.witness
-    );
+    let exact = witness_value_exact(set, d);
+    assert_eq!(exact, exact_of(d), "{context}: the witness's value is not the reported exact value: {:?}", d.witness);
+    assert_eq!(rounded(&exact).to_bits(), d.value.to_bits(), "{context}: the value is not the rounded exact value");
     let area = match d.witness.side {
         Side::Left => area_left_exact(d.witness.through[0], d.witness.through[1]),
         Side::Right => area_left_exact(d.witness.through[1], d.witness.through[0]),
     };
-    assert!((area.to_f64().unwrap() - d.witness.area).abs() <= 1e-15, "{context}: area off");
+    assert_eq!(rounded(&area).to_bits(), d.witness.area.to_bits(), "{context}: the witness's area is not its rounded exact area");
 }
 
 pub fn parse_rational(s: &str) -> Q {
@@ -168,12 +165,39 @@ pub enum Family {
     HalfColumn,
     /// Uniform random doubles.
     Random,
+    /// Coordinates at tiny scales (`5e-324`, `1e-310`, `1e-300`, `1e-200` times 1 to 4) mixed with 0,
+    /// ½ and 1, and points a few ulps apart near ½ and 1: nearly coincident points, subnormals.
+    Tiny,
     /// All of the above at once.
     Mixed,
 }
 
-pub const FAMILIES: [Family; 6] =
-    [Family::Lattice, Family::Duplicates, Family::Boundary, Family::HalfColumn, Family::Random, Family::Mixed];
+pub const FAMILIES: [Family; 7] = [
+    Family::Lattice,
+    Family::Duplicates,
+    Family::Boundary,
+    Family::HalfColumn,
+    Family::Random,
+    Family::Tiny,
+    Family::Mixed,
+];
+
+/// The scales of [`Family::Tiny`].
+pub const TINY_SCALES: [f64; 4] = [5e-324, 1e-310, 1e-300, 1e-200];
+
+fn tiny_point(rng: &mut Rng) -> Point {
+    let scale = TINY_SCALES[rng.below(4) as usize];
+    let ulp = f64::EPSILON / 2.0; // 2^-53: the spacing of doubles in [1/2, 1)
+    let mut coordinate = || match rng.below(7) {
+        0 => 0.0,
+        1 => 0.5,
+        2 => 1.0,
+        3 => 0.5 + ulp * rng.below(4) as f64,
+        4 => 1.0 - ulp * rng.below(4) as f64,
+        _ => scale * (1 + rng.below(4)) as f64,
+    };
+    Point::new(coordinate(), coordinate())
+}
 
 fn lattice_point(rng: &mut Rng, denominator: u64) -> Point {
     let d = denominator as f64;
@@ -219,9 +243,16 @@ pub fn generate(rng: &mut Rng, family: Family, n: usize) -> Vec<Point> {
                 _ => Point::new(rng.unit(), rng.unit()),
             },
             Family::Random => Point::new(rng.unit(), rng.unit()),
+            Family::Tiny => tiny_point(rng),
             Family::Mixed => {
-                let f = [Family::Lattice, Family::Duplicates, Family::Boundary, Family::HalfColumn, Family::Random]
-                    [rng.below(5) as usize];
+                let f = [
+                    Family::Lattice,
+                    Family::Duplicates,
+                    Family::Boundary,
+                    Family::HalfColumn,
+                    Family::Random,
+                    Family::Tiny,
+                ][rng.below(6) as usize];
                 let more = generate(rng, f, 1);
                 more[0]
             }
@@ -262,20 +293,61 @@ pub fn set(points: &[Point]) -> SampleSet {
 /// The exact rational discrepancy over the candidate set of the shared note, for small sets:
 /// counting and areas in rationals, no floating point at all.
 pub fn exact_discrepancy(points: &[Point]) -> Q {
+    exact_witness(points).value
+}
+
+/// The half-plane the documented tie-break picks (see `jaggies::discrepancy::Witness`), computed
+/// here independently in rationals: its value, its canonical line and whether it is closed.
+pub struct ExactWitness {
+    pub value: Q,
+    pub through: [Point; 2],
+    pub closed: bool,
+    pub count: u32,
+}
+
+/// Lexicographic order of points.
+fn lex(a: Point, b: Point) -> Ordering {
+    a.x.partial_cmp(&b.x).unwrap().then(a.y.partial_cmp(&b.y).unwrap())
+}
+
+/// Whether the half-plane on `line1` precedes the one on `line2` in the documented order: by folded
+/// direction counter-clockwise from straight down, parallel lines from right to left, closed first.
+fn precedes(line1: (Point, Point, bool), line2: (Point, Point, bool)) -> bool {
+    let (a1, b1, closed1) = line1;
+    let (a2, b2, closed2) = line2;
+    let (u, v) = ((q(b1.x) - q(a1.x), q(b1.y) - q(a1.y)), (q(b2.x) - q(a2.x), q(b2.y) - q(a2.y)));
+    let cross = &u.0 * &v.1 - &u.1 * &v.0;
+    if cross > Q::zero() {
+        return true;
+    }
+    if cross < Q::zero() {
+        return false;
+    }
+    match orient_exact((&q(a2.x), &q(a2.y)), (&q(b2.x), &q(b2.y)), (&q(a1.x), &q(a1.y))) {
+        Ordering::Less => true,
+        Ordering::Greater => false,
+        Ordering::Equal => closed1 && !closed2,
+    }
+}
+
+/// The exact maximum over every candidate line, both half-planes of each, and the first half-plane
+/// attaining it in the documented order, with its canonical points.
+pub fn exact_witness(points: &[Point]) -> ExactWitness {
     let n = points.len() as i64;
     let qs: Vec<(Q, Q)> = points.iter().map(|&p| qp(p)).collect();
     let mut lines: Vec<(Point, Point)> = Vec::new();
     for i in 0..points.len() {
         for j in 0..points.len() {
-            if points[i] != points[j] {
+            if lex(points[i], points[j]) == Ordering::Less {
                 lines.push((points[i], points[j]));
             }
         }
         for &b in jaggies::discrepancy::boundary_partners(points[i]).as_slice() {
-            lines.push((points[i], b));
+            let (a, b) = if lex(points[i], b) == Ordering::Less { (points[i], b) } else { (b, points[i]) };
+            lines.push((a, b));
         }
     }
-    let mut best = Q::zero();
+    let mut best: Option<(Q, Point, Point, bool, u32)> = None;
     for (a, b) in lines {
         let (ax, ay) = qp(a);
         let (bx, by) = qp(b);
@@ -290,14 +362,78 @@ pub fn exact_discrepancy(points: &[Point]) -> Q {
         let area = area_left_exact(a, b);
         let closed = qi(left + on, n) - &area;
         let open = &area - qi(left, n);
-        for v in [closed, open] {
-            if v > best {
-                best = v;
+        for (v, is_closed, count) in [(closed, true, left + on), (open, false, left)] {
+            let better = match &best {
+                None => true,
+                Some((bv, ba, bb, bc, _)) => v > *bv || (v == *bv && precedes((a, b, is_closed), (*ba, *bb, *bc))),
+            };
+            if better {
+                best = Some((v, a, b, is_closed, count as u32));
             }
         }
     }
-    let _ = Q::one();
-    best
+    let (value, a, b, closed, count) = best.expect("at least one line");
+    ExactWitness { value, through: canonical_points(points, a, b), closed, count }
+}
+
+/// The two lexicographically smallest distinct samples on the line, or the one sample and its first
+/// partner on the line, in lexicographic order.
+fn canonical_points(points: &[Point], a: Point, b: Point) -> [Point; 2] {
+    let (qa, qb) = (qp(a), qp(b));
+    let on = |p: Point| orient_exact((&qa.0, &qa.1), (&qb.0, &qb.1), (&q(p.x), &q(p.y))) == Ordering::Equal;
+    let mut on_line: Vec<Point> = points.iter().copied().filter(|&p| on(p)).collect();
+    on_line.sort_by(|&p, &r| lex(p, r));
+    on_line.dedup();
+    if on_line.len() >= 2 {
+        return [on_line[0], on_line[1]];
+    }
+    let p = on_line[0];
+    let partner = *jaggies::discrepancy::boundary_partners(p).as_slice().iter().find(|&&r| on(r)).expect("a partner");
+    if lex(p, partner) == Ordering::Less {
+        [p, partner]
+    } else {
+        [partner, p]
+    }
+}
+
+/// The nearest double to a rational, ties to even, by an independent route: a long decimal
+/// expansion with a sticky digit, read by Rust's correctly rounded decimal parser.
+pub fn rounded(value: &Q) -> f64 {
+    use num_integer::Integer;
+    let negative = value < &Q::zero();
+    let (n, d) = (value.numer().magnitude().clone(), value.denom().magnitude().clone());
+    let (whole, mut rest) = n.div_rem(&d);
+    let mut text = format!("{whole}.");
+    for _ in 0..1200 {
+        rest *= 10u32;
+        let (digit, r) = rest.div_rem(&d);
+        text.push_str(&digit.to_string());
+        rest = r;
+    }
+    if rest != num_bigint::BigUint::from(0u32) {
+        text.push('1');
+    }
+    let v: f64 = text.parse().expect("a decimal");
+    if negative {
+        -v
+    } else {
+        v
+    }
+}
+
+/// The library's exact value as a rational of the tests' own arithmetic.
+pub fn exact_of(d: &Discrepancy) -> Q {
+    parse_rational(&d.exact().to_string())
+}
+
+/// Checks a result against the rational oracle's (`exact_witness`), bit for bit: the exact value,
+/// its rounding, and the witness the documented tie-break picks.
+pub fn assert_matches_oracle(oracle: &ExactWitness, d: &Discrepancy, context: &str) {
+    assert_eq!(exact_of(d), oracle.value, "{context}: exact value");
+    assert_eq!(d.value.to_bits(), rounded(&oracle.value).to_bits(), "{context}: rounding of {}", oracle.value);
+    assert_eq!(d.witness.through, oracle.through, "{context}: witness line");
+    assert_eq!(d.witness.closed, oracle.closed, "{context}: witness closed");
+    assert_eq!(d.witness.count, oracle.count, "{context}: witness count");
 }
 
 /// Three points `c, q1, q2` whose pencil keys seen from `c` differ by exactly one unit while the
