@@ -217,6 +217,23 @@ pub fn direction_is_regular(ux: f64, uy: f64) -> bool {
 /// `2^-1000`: see [`direction_is_regular`].
 pub const SMALLEST_REGULAR_COMPONENT: f64 = f64::from_bits((1023 - 1000) << 52);
 
+/// Whether every direction between these points of the pixel and their single-point partners is
+/// regular ([`direction_is_regular`]), decided once per set: it is so when every non-zero
+/// coordinate is at least `2^-900`. Two distinct doubles of at least `2^-900` differ by at least
+/// the smaller one's ulp, `2^-952`, and one of them minus zero is at least `2^-900`; the partners'
+/// coordinates are `0`, `1`, the points' own, twice them, or `2p − 1 ≥ 2^-52` (for `p > 1/2`),
+/// so the same holds for them.
+pub fn coordinates_are_regular(points: &[Point]) -> bool {
+    const SMALLEST: f64 = f64::from_bits((1023 - 900) << 52);
+    // Branch-free over the whole set (it vectorises): the smallest non-zero coordinate.
+    let smallest = points.iter().fold(f64::INFINITY, |m, p| {
+        let x = if p.x == 0.0 { f64::INFINITY } else { p.x };
+        let y = if p.y == 0.0 { f64::INFINITY } else { p.y };
+        m.min(x).min(y)
+    });
+    smallest >= SMALLEST
+}
+
 /// `CORNER_CHAIN[f][b]`: the shoelace sum along the pixel's corners from corner `f + 1` to corner `b`
 /// counter-clockwise. With corners (0,0), (1,0), (1,1), (0,1), the only non-zero steps are
 /// (1,0) → (1,1) and (1,1) → (0,1), each 1.

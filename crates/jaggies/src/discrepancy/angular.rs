@@ -47,7 +47,7 @@
 //! what any splitting merged left to right gives, so it does not depend on the number of threads.
 
 use super::{boundary_partners, distinct, fractions, Best, Contender, Discrepancy, Through};
-use crate::construct::{area_left_of, area_left_of_chord, direction_is_regular, Edge};
+use crate::construct::{area_left_of, area_left_of_chord, coordinates_are_regular, Edge};
 use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
 use crate::sample_set::{Distinct, SampleSet};
 use rayon::prelude::*;
@@ -96,6 +96,7 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
     let d = distinct(set);
     let fractions = fractions(d.n);
     let weights = weights_with_partners(&d);
+    let regular = coordinates_are_regular(&d.points);
     if d.len() < PARALLEL_MIN_POINTS {
         return discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
     }
@@ -107,7 +108,7 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
         .fold(
             || (Scratch::default(), Best::new(&fractions)),
             |(mut scratch, mut best), i| {
-                sweep(&d, &weights, i, &mut scratch, &mut best);
+                sweep(&d, &weights, i, regular, &mut scratch, &mut best);
                 (scratch, best)
             },
         )
@@ -120,8 +121,9 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
 /// loop of searches that evaluate many small sets.
 pub(crate) fn discrepancy_of_distinct(d: &Distinct, fractions: &[f64], weights: &[u32], scratch: &mut Scratch) -> Discrepancy {
     let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
+    let regular = coordinates_are_regular(&d.points);
     for i in 0..d.len() {
-        sweep(d, weights, i, scratch, &mut best);
+        sweep(d, weights, i, regular, scratch, &mut best);
     }
     let (discrepancy, buffer) = best.finish_keeping_buffer(d);
     scratch.contenders = buffer;
@@ -405,7 +407,8 @@ impl CornerEvents {
 
 /// Evaluates every candidate line through the `i`-th distinct point that this point is responsible
 /// for: group lines where it is lexicographically smallest, and its single-point candidates.
-fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &mut Best) {
+/// `regular` is [`coordinates_are_regular`] of the set: when false, the chord formula is not used.
+fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scratch: &mut Scratch, best: &mut Best) {
     let centre = d.points[i];
     let centre_weight = d.weights[i];
     let m = d.len();
@@ -528,12 +531,12 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, scratch: &mut Scratch, best: &
         if !prunable {
             // Directed towards the later point: its direction is the folded one, `u.0 ≥ 0`.
             let u = (to.x - from.x, to.y - from.y);
-            let area = if direction_is_regular(u.0, u.1) {
+            let area = if regular {
                 let (forward, backward) = corners.exits(q, half_of(c.entry), key);
                 area_left_of_chord(centre, u, forward, backward)
             } else {
-                // A direction with a component within 2^-1000 of zero (but not zero): the general
-                // clipping, which has no quotient to overflow.
+                // A set with coordinates within 2^-900 of zero: the general clipping, which has no
+                // quotient to overflow.
                 area_left_of(from, to)
             };
             best.offer_with_area(from, to, kinds, c.left, c.on, area);

@@ -36,7 +36,7 @@ pub mod check;
 pub mod small;
 
 use crate::construct::area_left_of;
-use crate::exact::{line_values, ExactValue};
+use crate::exact::{larger_line_value, line_values, ExactValue};
 use crate::predicates::{cmp_folded_directions, cmp_lex, orient2d, Point, Sign};
 use crate::sample_set::{Distinct, SampleSet};
 use std::cmp::Ordering;
@@ -250,7 +250,7 @@ impl Contender {
 ///
 /// Every path offers every candidate line (or proves, with [`Best::cannot_improve`], that it cannot
 /// come within [`CONTENDER_MARGIN`] of the largest value). Lines within the margin of the largest
-/// float value are kept as contenders; [`Best::finish`] evaluates them exactly ([`line_values`]),
+/// float value are kept as contenders; [`Best::finish`] evaluates them exactly ([`larger_line_value`]),
 /// takes the exact maximum, rounds it correctly, and breaks ties by the intrinsic order of
 /// [`precedes`]. The result therefore depends neither on the order of the offers nor on how they
 /// were split among threads, and every path that offers the same lines gives the same result, bit
@@ -385,21 +385,19 @@ impl<'a> Best<'a> {
         let mut chosen: Option<Chosen> = None;
         for contender in &self.contenders {
             let c = contender.folded(n);
-            let values = line_values(c.a, c.b, c.left, c.on, n);
-            // Closed first: on one line, the closed half-plane precedes the open one.
-            let area = values.area;
-            for (value, closed) in [(values.closed, true), (values.open, false)] {
-                let better = match &chosen {
-                    None => true,
-                    Some(best) => match value.cmp(&best.value) {
-                        Ordering::Greater => true,
-                        Ordering::Less => false,
-                        Ordering::Equal => precedes((c, closed), (best.line, best.closed)),
-                    },
-                };
-                if better {
-                    chosen = Some(Chosen { value, line: c, closed, area: area.clone() });
-                }
+            // On one line, the closed half-plane precedes the open one: `larger` keeps the closed
+            // on a tie.
+            let (value, closed, area) = larger_line_value(c.a, c.b, c.left, c.on, n);
+            let better = match &chosen {
+                None => true,
+                Some(best) => match value.cmp(&best.value) {
+                    Ordering::Greater => true,
+                    Ordering::Less => false,
+                    Ordering::Equal => precedes((c, closed), (best.line, best.closed)),
+                },
+            };
+            if better {
+                chosen = Some(Chosen { value, line: c, closed, area });
             }
         }
         let chosen = chosen.expect("every sample set has at least one candidate line");

@@ -36,7 +36,7 @@
 //! beats the `O(m² log m)` sweep ([`SMALL_MAX_POINTS`], measured in docs/benchmarks.md).
 
 use super::{boundary_partners, Best, Contender, Discrepancy, Through};
-use crate::construct::{areas_left_of_lines_through_interior, direction_is_regular};
+use crate::construct::{areas_left_of_lines_through_interior, coordinates_are_regular};
 use crate::predicates::{
     biased_pencil_key, cmp_pencil_direction, cmp_pencil_keys, cmp_pencil_keys_x8, pencil_half, pencil_key,
     pencil_key_of_folded, Point, Sign,
@@ -134,8 +134,9 @@ pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallSc
         }
     }
     let mut best = Best::with_buffer(fractions, std::mem::take(contenders));
+    let regular = coordinates_are_regular(&d.points);
     for i in 0..m {
-        centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, lanes, &mut best);
+        centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, regular, lanes, &mut best);
     }
     let (discrepancy, buffer) = best.finish_keeping_buffer(d);
     *contenders = buffer;
@@ -199,7 +200,8 @@ fn may_reach(left: i32x4, on: i32x4, area: f64x4, reciprocal: f64x4, threshold: 
 }
 
 
-fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &mut Lanes, best: &mut Best) {
+#[allow(clippy::too_many_arguments)]
+fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, regular: bool, lanes: &mut Lanes, best: &mut Best) {
     let c = d.points[i];
     let m = d.len();
     let weight = d.weights[i];
@@ -235,10 +237,9 @@ fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, lanes: &m
         }
     }
     let used = point_lanes + lanes.partners.len();
-    // On the pixel's boundary the vector formula's chords degenerate, and a direction component
-    // within 2^-1000 of zero (but not zero) would overflow its reciprocals: such centres use the
-    // general clipping.
-    let regular = lanes.ux[..used].iter().zip(&lanes.uy[..used]).all(|(&x, &y)| direction_is_regular(x, y));
+    // On the pixel's boundary the vector formula's chords degenerate, and in a set with irregular
+    // directions (coordinates within 2^-900 of zero) its reciprocals could overflow: such centres
+    // use the general clipping.
     let interior = c.x > 0.0 && c.x < 1.0 && c.y > 0.0 && c.y < 1.0 && regular;
     for (on, &w) in lanes.on[..point_lanes].iter_mut().zip(&d.weights[i + 1..]) {
         *on = (weight + w) as i32;

@@ -24,277 +24,42 @@
 //! two `2^S` (the smallest that makes them integers) the area is a ratio of integers, and so is the
 //! value. No division, no rounding, no case analysis beyond the signs of the `σ`s, which are exact.
 //!
-//! *Integers.* [`Wide`] is a sign-magnitude integer of `L` 64-bit limbs on the stack, with only the
-//! operations this module needs; it tracks the limbs in use, so its cost follows the numbers' size.
-//! Written here rather than taken from a crate because a heap-allocating big integer (num-bigint)
-//! measured 875 ns per exact value, several times an evaluation of a 16-point set, and the
-//! fixed-width crates either work in bytes or are 256-bit only. Coordinates that are multiples of
-//! `2^-60` (every generated pattern, most files) need `S ≤ 60` and fit [`NARROW`] limbs; others (down to
-//! `5e-324`) use [`WIDE`] limbs, so no input is out of range. `num-bigint` is used only to print a
+//! *Integers.* Two paths compute the same values. Coordinates that are multiples of `2^-60` (every
+//! generated pattern, most files: scale `S ≤ 60`) take [`fixed`]: six-limb two's-complement
+//! integers with unrolled loops, every bound fixed in advance. Any other doubles (down to `5e-324`)
+//! take [`wide`]: sign-magnitude integers of up to [`WIDE`] limbs that track the limbs in use. Both
+//! are written here rather than taken from a crate: a heap-allocating big integer (num-bigint)
+//! measured 875 ns per exact value, several times a whole evaluation of a 16-point set, and the
+//! fixed-width crates either work in bytes or stop at 256 bits. `num-bigint` is used only to print a
 //! value in lowest terms.
 //!
 //! *Bounds.* With `S` as above, coordinates have at most `S + 1` bits, `b − a` at most `S + 2`, the
 //! `σ`s at most `2S + 5`, the area's numerator `4S + 12` and denominator `4S + 5`; a value's
 //! numerator and denominator at most `4S + 45`; the products that compare two values `8S + 90`, and
-//! the rounding at most `4S + 110`. `NARROW = 10` limbs covers `S ≤ 60`, `WIDE = 140` covers
-//! `S ≤ 1074`, the largest there is. Every operation checks that its result fits (a bug otherwise).
+//! the rounding at most `4S + 110`. `WIDE = 140` limbs cover `S ≤ 1074`, the largest there is, and
+//! comparisons of fast-path values use [`COMPARE`] limbs. Every wide operation checks that its
+//! result fits (a bug otherwise).
 //!
 //! *Rounding.* [`ExactValue::to_f64`] finds `floor(value · 2^k)` with 55 significant bits by one
 //! estimated quotient corrected with exact multiplications, then rounds to nearest, ties to even,
 //! with the remainder as sticky bit; subnormal results are handled by capping `k` at 1074.
 
+mod fixed;
+mod wide;
+
 use crate::predicates::Point;
+use fixed::FixedRatio;
 use std::cmp::Ordering;
 use std::fmt;
+use wide::Wide;
 
-/// Limbs for coordinates that are multiples of `2^-60`.
-const NARROW: usize = 10;
 /// Limbs for any double coordinates.
 const WIDE: usize = 140;
-/// The largest scale `S` the narrow integers take.
-const NARROW_MAX_SCALE: i32 = 60;
-
-/// A sign-magnitude integer of at most `L` 64-bit limbs, little-endian.
-#[derive(Clone, Copy)]
-pub(crate) struct Wide<const L: usize> {
-    limbs: [u64; L],
-    /// Limbs in use: `limbs[len..]` are zero, and `limbs[len − 1] ≠ 0` unless the value is zero.
-    len: usize,
-    negative: bool,
-}
-
-impl<const L: usize> Wide<L> {
-    const ZERO: Wide<L> = Wide { limbs: [0; L], len: 0, negative: false };
-
-    fn from_u128(v: u128) -> Wide<L> {
-        let mut w = Wide::ZERO;
-        w.limbs[0] = v as u64;
-        w.limbs[1] = (v >> 64) as u64;
-        w.trim_from(2);
-        w
-    }
-
-    fn from_u64(v: u64) -> Wide<L> {
-        Wide::from_u128(v as u128)
-    }
-
-    /// `m · 2^shift`.
-    fn from_shifted(m: u64, shift: u32) -> Wide<L> {
-        Wide::from_u64(m).shl(shift)
-    }
-
-    fn is_zero(&self) -> bool {
-        self.len == 0
-    }
-
-    fn is_negative(&self) -> bool {
-        self.negative && self.len > 0
-    }
-
-    fn is_positive(&self) -> bool {
-        !self.negative && self.len > 0
-    }
-
-    /// Sets `len` from the limbs below `upper`; a zero is never negative.
-    fn trim_from(&mut self, upper: usize) {
-        let mut len = upper.min(L);
-        while len > 0 && self.limbs[len - 1] == 0 {
-            len -= 1;
-        }
-        self.len = len;
-        if len == 0 {
-            self.negative = false;
-        }
-    }
-
-    /// The number of significant bits of the magnitude (0 for zero).
-    fn bits(&self) -> u32 {
-        if self.len == 0 {
-            0
-        } else {
-            64 * (self.len as u32 - 1) + (64 - self.limbs[self.len - 1].leading_zeros())
-        }
-    }
-
-    fn neg(mut self) -> Wide<L> {
-        if self.len > 0 {
-            self.negative = !self.negative;
-        }
-        self
-    }
-
-    fn abs(mut self) -> Wide<L> {
-        self.negative = false;
-        self
-    }
-
-    fn cmp_magnitude(&self, other: &Wide<L>) -> Ordering {
-        if self.len != other.len {
-            return self.len.cmp(&other.len);
-        }
-        for k in (0..self.len).rev() {
-            match self.limbs[k].cmp(&other.limbs[k]) {
-                Ordering::Equal => continue,
-                o => return o,
-            }
-        }
-        Ordering::Equal
-    }
-
-    /// `|self| + |other|`, with `self`'s sign.
-    fn add_magnitude(&self, other: &Wide<L>) -> Wide<L> {
-        let mut out = Wide { limbs: [0; L], len: 0, negative: self.negative };
-        let len = self.len.max(other.len);
-        let mut carry = false;
-        for k in 0..len {
-            let (s1, c1) = self.limbs[k].overflowing_add(other.limbs[k]);
-            let (s2, c2) = s1.overflowing_add(carry as u64);
-            out.limbs[k] = s2;
-            carry = c1 || c2;
-        }
-        if carry {
-            assert!(len < L, "exact arithmetic: a sum does not fit in {L} limbs");
-            out.limbs[len] = 1;
-        }
-        out.trim_from(len + 1);
-        out
-    }
-
-    /// `|self| − |other|` for `|self| ≥ |other|`, with `self`'s sign.
-    fn sub_magnitude(&self, other: &Wide<L>) -> Wide<L> {
-        let mut out = Wide { limbs: [0; L], len: 0, negative: self.negative };
-        let mut borrow = false;
-        for k in 0..self.len {
-            let (d1, b1) = self.limbs[k].overflowing_sub(other.limbs[k]);
-            let (d2, b2) = d1.overflowing_sub(borrow as u64);
-            out.limbs[k] = d2;
-            borrow = b1 || b2;
-        }
-        debug_assert!(!borrow, "sub_magnitude needs |self| ≥ |other|");
-        out.trim_from(self.len);
-        out
-    }
-
-    fn add(&self, other: &Wide<L>) -> Wide<L> {
-        if self.is_negative() == other.is_negative() {
-            let mut sum = self.add_magnitude(other);
-            sum.negative = self.is_negative() && sum.len > 0;
-            return sum;
-        }
-        match self.cmp_magnitude(other) {
-            Ordering::Less => other.sub_magnitude(self),
-            _ => self.sub_magnitude(other),
-        }
-    }
-
-    fn sub(&self, other: &Wide<L>) -> Wide<L> {
-        self.add(&other.neg())
-    }
-
-    fn mul(&self, other: &Wide<L>) -> Wide<L> {
-        let mut out = Wide { limbs: [0; L], len: 0, negative: self.is_negative() != other.is_negative() };
-        if self.len == 0 || other.len == 0 {
-            return Wide::ZERO;
-        }
-        assert!(self.len + other.len <= L + 1, "exact arithmetic: a product does not fit in {L} limbs");
-        for i in 0..self.len {
-            let mut carry = 0u128;
-            let x = self.limbs[i] as u128;
-            for j in 0..other.len {
-                let k = i + j;
-                let t = x * other.limbs[j] as u128 + out.limbs[k] as u128 + carry;
-                out.limbs[k] = t as u64;
-                carry = t >> 64;
-            }
-            let k = i + other.len;
-            if carry != 0 {
-                assert!(k < L, "exact arithmetic: a product does not fit in {L} limbs");
-                out.limbs[k] = carry as u64;
-            }
-        }
-        out.trim_from(self.len + other.len);
-        out
-    }
-
-    fn mul_u64(&self, m: u64) -> Wide<L> {
-        self.mul(&Wide::from_u64(m))
-    }
-
-    fn shl(&self, shift: u32) -> Wide<L> {
-        if self.len == 0 {
-            return *self;
-        }
-        let (words, bits) = ((shift / 64) as usize, shift % 64);
-        assert!(self.bits() + shift <= 64 * L as u32, "exact arithmetic: a shift does not fit in {L} limbs");
-        let mut out = Wide { limbs: [0; L], len: 0, negative: self.negative };
-        for k in (0..self.len).rev() {
-            let v = self.limbs[k];
-            if bits == 0 {
-                out.limbs[k + words] = v;
-            } else {
-                if k + words + 1 < L {
-                    out.limbs[k + words + 1] |= v >> (64 - bits);
-                }
-                out.limbs[k + words] |= v << bits;
-            }
-        }
-        out.trim_from(self.len + words + 1);
-        out
-    }
-
-    /// `floor(|self| / 2^shift)` with `self`'s sign (the magnitude shifted right).
-    fn shr_magnitude(&self, shift: u32) -> Wide<L> {
-        let (words, bits) = ((shift / 64) as usize, shift % 64);
-        let mut out = Wide { limbs: [0; L], len: 0, negative: self.negative };
-        if words >= self.len {
-            return Wide::ZERO;
-        }
-        for k in words..self.len {
-            let mut v = self.limbs[k] >> bits;
-            if bits > 0 && k + 1 < self.len {
-                v |= self.limbs[k + 1] << (64 - bits);
-            }
-            out.limbs[k - words] = v;
-        }
-        out.trim_from(self.len - words);
-        out
-    }
-
-    /// The low 128 bits of the magnitude.
-    fn low_u128(&self) -> u128 {
-        self.limbs[0] as u128 | (self.limbs.get(1).copied().unwrap_or(0) as u128) << 64
-    }
-
-    fn cmp(&self, other: &Wide<L>) -> Ordering {
-        match (self.is_negative(), other.is_negative()) {
-            (false, true) => Ordering::Greater,
-            (true, false) => Ordering::Less,
-            (false, false) => self.cmp_magnitude(other),
-            (true, true) => other.cmp_magnitude(self),
-        }
-    }
-
-    fn widen<const M: usize>(&self) -> Wide<M> {
-        assert!(self.len <= M);
-        let mut out = Wide::<M>::ZERO;
-        out.limbs[..self.len].copy_from_slice(&self.limbs[..self.len]);
-        out.len = self.len;
-        out.negative = self.negative;
-        out
-    }
-
-    fn to_biguint(&self) -> num_bigint::BigUint {
-        let mut words = Vec::with_capacity(2 * self.len);
-        for &l in &self.limbs[..self.len] {
-            words.push(l as u32);
-            words.push((l >> 32) as u32);
-        }
-        num_bigint::BigUint::new(words)
-    }
-}
+/// Limbs to compare two fast-path values (products of numbers below `2^277`).
+const COMPARE: usize = 10;
 
 /// `x = m · 2^e` with `m` odd (or zero): exact for finite doubles.
-fn odd_decomposition(x: f64) -> (u64, i32) {
+pub(super) fn odd_decomposition(x: f64) -> (u64, i32) {
     debug_assert!(x.is_finite());
     let bits = x.abs().to_bits();
     let biased = (bits >> 52) as i32;
@@ -425,7 +190,7 @@ fn divide_small_quotient<const L: usize>(a: &Wide<L>, b: &Wide<L>) -> (u64, bool
 
 /// The nearest double to `(q + δ) · 2^-k` where `δ ∈ [0, 1)` is zero exactly when `exact`; `q` has
 /// at most 57 bits and `k ≤ 1076`.
-fn round_to_f64(q: u64, exact: bool, k: i32) -> f64 {
+pub(super) fn round_to_f64(q: u64, exact: bool, k: i32) -> f64 {
     // Reduce q to at most 53 significant bits, keeping the dropped bits as a rounding decision; in
     // the subnormal range (exponent of the last kept bit below −1074) drop more.
     let bits = 64 - q.leading_zeros() as i32;
@@ -471,11 +236,11 @@ pub struct ExactValue {
     ratio: Tier,
 }
 
-/// The integers of a value: narrow ones inline; wide ones (over 2 KB, for coordinates that are not
-/// multiples of `2^-60`) boxed, so that the common value stays small to move.
+/// The integers of a value: fast-path ones inline; wide ones (over 2 KB, for coordinates that are
+/// not multiples of `2^-60`) boxed, so that the common value stays small to move.
 #[derive(Clone)]
 enum Tier {
-    Narrow(Ratio<NARROW>),
+    Fixed(FixedRatio),
     Wide(Box<Ratio<WIDE>>),
 }
 
@@ -483,22 +248,22 @@ impl ExactValue {
     /// The nearest double (ties to even).
     pub fn to_f64(&self) -> f64 {
         match &self.ratio {
-            Tier::Narrow(r) => r.to_f64(),
+            Tier::Fixed(r) => r.to_f64(),
             Tier::Wide(r) => r.to_f64(),
         }
     }
 
-    fn wide(&self) -> Ratio<WIDE> {
+    fn as_ratio<const L: usize>(&self) -> Ratio<L> {
         match &self.ratio {
-            Tier::Narrow(r) => r.widen(),
-            Tier::Wide(r) => **r,
+            Tier::Fixed(r) => Ratio { numerator: r.numerator.to_wide(), denominator: r.denominator.to_wide() },
+            Tier::Wide(r) => r.widen(),
         }
     }
 
     /// The numerator and denominator in lowest terms, as decimal strings.
     pub fn lowest_terms(&self) -> (String, String) {
         use num_integer::Integer;
-        let r = self.wide();
+        let r = self.as_ratio::<WIDE>();
         let (n, d) = (r.numerator.abs().to_biguint(), r.denominator.to_biguint());
         let g = n.gcd(&d);
         let (n, d) = if g == num_bigint::BigUint::from(0u32) { (n, num_bigint::BigUint::from(1u32)) } else { (n / &g, d / &g) };
@@ -524,8 +289,8 @@ impl PartialOrd for ExactValue {
 impl Ord for ExactValue {
     fn cmp(&self, other: &ExactValue) -> Ordering {
         match (&self.ratio, &other.ratio) {
-            (Tier::Narrow(a), Tier::Narrow(b)) => a.cmp(b),
-            _ => self.wide().cmp(&other.wide()),
+            (Tier::Fixed(_), Tier::Fixed(_)) => self.as_ratio::<COMPARE>().cmp(&other.as_ratio::<COMPARE>()),
+            _ => self.as_ratio::<WIDE>().cmp(&other.as_ratio::<WIDE>()),
         }
     }
 }
@@ -549,20 +314,39 @@ impl fmt::Debug for ExactValue {
 /// `(closed, open) = ((left + on)/n − area, area − left/n)`, and the exact area itself.
 pub(crate) fn line_values(a: Point, b: Point, left: u32, on: u32, n: u32) -> LineValues {
     let scale = common_scale(&[a.x, a.y, b.x, b.y]);
-    if scale <= NARROW_MAX_SCALE {
-        let (closed, open, area) = values_in::<NARROW>(a, b, left, on, n, scale);
+    if scale <= fixed::MAX_SCALE {
+        let (closed, open, area) = fixed::values(a, b, left, on, n, scale);
+        let closed_is_larger = fixed::at_least_same_denominator(&closed, &open);
         LineValues {
-            closed: ExactValue { ratio: Tier::Narrow(closed) },
-            open: ExactValue { ratio: Tier::Narrow(open) },
-            area: ExactValue { ratio: Tier::Narrow(area) },
+            closed: ExactValue { ratio: Tier::Fixed(closed) },
+            open: ExactValue { ratio: Tier::Fixed(open) },
+            area: ExactValue { ratio: Tier::Fixed(area) },
+            closed_is_larger,
         }
     } else {
         let (closed, open, area) = values_in::<WIDE>(a, b, left, on, n, scale);
+        // The same denominator: compare the numerators.
+        let closed_is_larger = closed.numerator.cmp(&open.numerator) != Ordering::Less;
         LineValues {
             closed: ExactValue { ratio: Tier::Wide(Box::new(closed)) },
             open: ExactValue { ratio: Tier::Wide(Box::new(open)) },
             area: ExactValue { ratio: Tier::Wide(Box::new(area)) },
+            closed_is_larger,
         }
+    }
+}
+
+/// The larger of the exact values of the line's two half-planes (as [`line_values`]; the closed one
+/// on a tie), whether it is the closed one, and the exact area: without building the other value.
+pub(crate) fn larger_line_value(a: Point, b: Point, left: u32, on: u32, n: u32) -> (ExactValue, bool, ExactValue) {
+    let scale = common_scale(&[a.x, a.y, b.x, b.y]);
+    if scale <= fixed::MAX_SCALE {
+        let (closed, open, area) = fixed::values(a, b, left, on, n, scale);
+        let closed_is_larger = fixed::at_least_same_denominator(&closed, &open);
+        let value = if closed_is_larger { closed } else { open };
+        (ExactValue { ratio: Tier::Fixed(value) }, closed_is_larger, ExactValue { ratio: Tier::Fixed(area) })
+    } else {
+        line_values(a, b, left, on, n).larger()
     }
 }
 
@@ -572,6 +356,19 @@ pub(crate) struct LineValues {
     pub(crate) closed: ExactValue,
     pub(crate) open: ExactValue,
     pub(crate) area: ExactValue,
+    /// `closed ≥ open`.
+    pub(crate) closed_is_larger: bool,
+}
+
+impl LineValues {
+    /// The larger of the two values, closed on a tie, and whether it is the closed one.
+    pub(crate) fn larger(self) -> (ExactValue, bool, ExactValue) {
+        if self.closed_is_larger {
+            (self.closed, true, self.area)
+        } else {
+            (self.open, false, self.area)
+        }
+    }
 }
 
 fn values_in<const L: usize>(a: Point, b: Point, left: u32, on: u32, n: u32, scale: i32) -> (Ratio<L>, Ratio<L>, Ratio<L>) {
@@ -585,52 +382,25 @@ fn values_in<const L: usize>(a: Point, b: Point, left: u32, on: u32, n: u32, sca
     (Ratio { numerator: closed, denominator }, Ratio { numerator: open, denominator }, area)
 }
 
+/// The generic path's values of a line, for tests that compare the two paths.
+#[cfg(test)]
+fn wide_line_values(a: Point, b: Point, left: u32, on: u32, n: u32) -> LineValues {
+    let scale = common_scale(&[a.x, a.y, b.x, b.y]);
+    let (closed, open, area) = values_in::<WIDE>(a, b, left, on, n, scale);
+    let closed_is_larger = closed.numerator.cmp(&open.numerator) != Ordering::Less;
+    LineValues {
+        closed: ExactValue { ratio: Tier::Wide(Box::new(closed)) },
+        open: ExactValue { ratio: Tier::Wide(Box::new(open)) },
+        area: ExactValue { ratio: Tier::Wide(Box::new(area)) },
+        closed_is_larger,
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    use super::wide::tests::{big, Xorshift};
     use super::*;
-    use num_bigint::{BigInt, Sign as BigSign};
-
-    fn big<const L: usize>(w: &Wide<L>) -> BigInt {
-        let sign = if w.is_negative() { BigSign::Minus } else { BigSign::Plus };
-        BigInt::from_biguint(sign, w.to_biguint())
-    }
-
-    struct Xorshift(u64);
-    impl Xorshift {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
-        }
-        fn wide<const L: usize>(&mut self, limbs: usize) -> Wide<L> {
-            let mut w = Wide::<L>::ZERO;
-            for k in 0..limbs {
-                w.limbs[k] = if self.next() % 5 == 0 { 0 } else { self.next() >> (self.next() % 64) };
-            }
-            w.negative = self.next() % 2 == 0;
-            w.trim_from(limbs);
-            w
-        }
-    }
-
-    #[test]
-    fn wide_arithmetic_agrees_with_num_bigint() {
-        let mut rng = Xorshift(0x1234_5678_9abc_def1);
-        for _ in 0..20_000 {
-            let (la, lb) = ((rng.next() % 5) as usize, (rng.next() % 5) as usize);
-            let a = rng.wide::<12>(la);
-            let b = rng.wide::<12>(lb);
-            assert_eq!(big(&a.add(&b)), big(&a) + big(&b));
-            assert_eq!(big(&a.sub(&b)), big(&a) - big(&b));
-            assert_eq!(big(&a.mul(&b)), big(&a) * big(&b));
-            let s = (rng.next() % 200) as u32;
-            assert_eq!(big(&a.shl(s)), big(&a) << s);
-            let magnitude = BigInt::from_biguint(BigSign::Plus, a.to_biguint());
-            assert_eq!(big(&a.abs().shr_magnitude(s)), magnitude >> s);
-            assert_eq!(a.cmp(&b), big(&a).cmp(&big(&b)));
-        }
-    }
+    use num_bigint::BigInt;
 
     /// An independent correct rounding: the rational as a long decimal with a sticky digit, read by
     /// Rust's (correctly rounded) decimal parser.
@@ -663,9 +433,8 @@ mod tests {
         let mut checked = 0;
         for case in 0..6000 {
             let (la, lb) = (1 + (rng.next() % 6) as usize, 1 + (rng.next() % 6) as usize);
-            let mut a = rng.wide::<40>(la);
+            let mut a = rng.wide::<40>(la).abs();
             let mut b = rng.wide::<40>(lb).abs();
-            a.negative = false;
             if b.is_zero() {
                 continue;
             }
@@ -712,5 +481,43 @@ mod tests {
         let v = line_values(p(0.0, 0.75), p(tiny, 0.25), 0, 2, 2);
         assert_eq!(v.open.to_f64(), 1.0);
         assert!(v.open < line_values(p(0.0, 1.0), p(0.0, 0.0), 0, 0, 2).area, "below 1 exactly");
+    }
+
+    #[test]
+    fn the_fast_path_agrees_with_the_wide_path() {
+        // Random lines through points that are multiples of 2^-k (k up to 60), lattice lines, axis
+        // lines and lines through corners, with random counts: the same values, the same rounding.
+        let mut rng = Xorshift(0xfa57_0001);
+        let coordinate = |rng: &mut Xorshift| -> f64 {
+            match rng.next() % 6 {
+                0 => 0.0,
+                1 => 1.0,
+                2 => (rng.next() % 9) as f64 / 8.0,
+                _ => {
+                    let k = 1 + rng.next() % 60;
+                    ((rng.next() >> (64 - k)) as f64 / (1u64 << k) as f64).min(1.0)
+                }
+            }
+        };
+        let mut checked = 0;
+        for _ in 0..30_000 {
+            let (a, b) = (Point::new(coordinate(&mut rng), coordinate(&mut rng)), Point::new(coordinate(&mut rng), coordinate(&mut rng)));
+            if a == b {
+                continue;
+            }
+            let n = 1 + (rng.next() % 5000) as u32;
+            let left = (rng.next() % (n as u64 + 1)) as u32;
+            let on = (rng.next() % (n as u64 + 1 - left as u64)) as u32;
+            let fast = line_values(a, b, left, on, n);
+            let wide = wide_line_values(a, b, left, on, n);
+            assert!(matches!(fast.closed.ratio, Tier::Fixed(_)), "{a:?} {b:?} take the fast path");
+            for (f, w) in [(&fast.closed, &wide.closed), (&fast.open, &wide.open), (&fast.area, &wide.area)] {
+                assert_eq!(f, w, "{a:?} → {b:?}, {left}, {on}, {n}");
+                assert_eq!(f.to_f64().to_bits(), w.to_f64().to_bits(), "{a:?} → {b:?}, {left}, {on}, {n}");
+            }
+            assert_eq!(fast.closed_is_larger, wide.closed_is_larger);
+            checked += 1;
+        }
+        assert!(checked > 25_000);
     }
 }
