@@ -63,7 +63,8 @@ pub fn best_of(kind: Kind, n: usize, candidates: usize, seed: u64, progress: &(d
 pub const CHAINS: usize = 4;
 
 /// Improves `start` by simulated annealing on the exact discrepancy (see the note), spending
-/// `evaluations` exact evaluations in all. `start` must be a valid sample set in `[0, 1)²`.
+/// `evaluations` exact evaluations in all. `start` must be a valid sample set (points of `[0, 1]²`);
+/// the points stay in the pixel.
 pub fn optimize(start: &[Point], evaluations: usize, seed: u64, progress: &(dyn Fn(usize) + Sync)) -> Found {
     assert!(!start.is_empty());
     let chains = CHAINS.min(evaluations.max(1));
@@ -82,16 +83,21 @@ pub fn optimize(start: &[Point], evaluations: usize, seed: u64, progress: &(dyn 
 }
 
 /// Indices of the sample points on the witness's line, and the direction (unit normal) that moves a
-/// point so as to close the witness's gap.
-fn witness_moves(points: &[Point], d: &Discrepancy) -> (Vec<usize>, (f64, f64)) {
+/// point so as to close the witness's gap; `None` for the direction when the line's two points are
+/// too close for a normal to be constructed (then moves jitter instead).
+fn witness_moves(points: &[Point], d: &Discrepancy) -> (Vec<usize>, Option<(f64, f64)>) {
     let w = &d.witness;
     let (a, b) = (w.through[0], w.through[1]);
     let on_line: Vec<usize> =
         (0..points.len()).filter(|&i| orient2d(a, b, points[i]) == Sign::Zero).collect();
-    // Left normal of a → b (a construction, only used to move points).
+    // Left normal of a → b (a construction, only used to move points). `hypot` neither underflows
+    // nor overflows: points 1e-160 apart have a length of 1e-160, not 0.
     let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let length = (dx * dx + dy * dy).sqrt();
+    let length = dx.hypot(dy);
     let left = (-dy / length, dx / length);
+    if !(left.0.is_finite() && left.1.is_finite()) || length == 0.0 {
+        return (on_line, None);
+    }
     // Too many points in h (count/n > area): move them out of h; too few: move them in.
     let excess = w.count as f64 / d.n as f64 > w.area;
     let into_h = match w.side {
@@ -99,19 +105,19 @@ fn witness_moves(points: &[Point], d: &Discrepancy) -> (Vec<usize>, (f64, f64)) 
         Side::Right => (-left.0, -left.1),
     };
     let direction = if excess { (-into_h.0, -into_h.1) } else { into_h };
-    (on_line, direction)
+    (on_line, Some(direction))
 }
 
-/// Reflects a coordinate into `[0, 1)`.
+/// Reflects a coordinate into the pixel `[0, 1]` (a sample set's domain).
 fn reflect(v: f64) -> f64 {
     let mut v = v;
     if v < 0.0 {
         v = -v;
     }
-    if v >= 1.0 {
+    if v > 1.0 {
         v = 2.0 - v;
     }
-    v.clamp(0.0, 1.0f64.next_down()) + 0.0
+    v.clamp(0.0, 1.0) + 0.0
 }
 
 fn anneal(start: &[Point], budget: usize, seed: u64, progress: &(dyn Fn(usize) + Sync)) -> Found {
@@ -135,7 +141,7 @@ fn anneal(start: &[Point], budget: usize, seed: u64, progress: &(dyn Fn(usize) +
         let temperature = temperature_start * (temperature_end / temperature_start).powf(t);
         candidate.clone_from(&current);
         let (on_line, direction) = witness_moves(&current, &current_d);
-        if !on_line.is_empty() && rng.unit() < 0.7 {
+        if let (false, Some(direction), true) = (on_line.is_empty(), direction, rng.unit() < 0.7) {
             // Push a point of the witness line across it, with some sideways jitter.
             let i = on_line[rng.below(on_line.len() as u64) as usize];
             let along = step * (0.25 + rng.unit());
@@ -193,7 +199,41 @@ mod tests {
             .map(|k| brute::discrepancy(&SampleSet::new(generate(Kind::Jittered, 9, candidate_seed(5, k))).unwrap()).value)
             .collect();
         let min = values.iter().cloned().fold(f64::INFINITY, f64::min);
-        assert!((a.discrepancy.value - min).abs() < 1e-12);
+        assert_eq!(a.discrepancy.value, min);
+    }
+
+    #[test]
+    fn optimize_keeps_points_finite_when_the_witness_points_nearly_coincide() {
+        // Moved points to NaN (the witness line's normal had length 0 for points 1e-170 apart) and
+        // then panicked on an index out of bounds. Points on x = 1 and y = 1 are valid starts.
+        let quiet = |_: usize| {};
+        let start = vec![
+            Point::new(1e-170, 1e-170),
+            Point::new(2e-170, 3e-170),
+            Point::new(1.0, 0.5),
+            Point::new(0.5, 1.0),
+            Point::new(1.0, 1.0),
+        ];
+        let found = optimize(&start, 300, 1, &quiet);
+        let set = SampleSet::new(found.points.clone()).expect("a valid sample set");
+        assert_eq!(brute::discrepancy(&set), found.discrepancy);
+    }
+
+    #[test]
+    fn moves_aimed_at_a_witness_through_nearly_coincident_points_are_finite_or_none() {
+        // (dx² + dy²).sqrt() underflowed to 0 for points 1e-170 apart, and the direction was NaN.
+        let points = [Point::new(1e-170, 1e-170), Point::new(2e-170, 3e-170)];
+        let d = brute::discrepancy(&SampleSet::new(points.to_vec()).unwrap());
+        let mut crafted = d;
+        crafted.witness.through = points;
+        let (on_line, direction) = witness_moves(&points, &crafted);
+        assert_eq!(on_line, vec![0, 1]);
+        let (x, y) = direction.expect("hypot keeps the length of 2.2e-170");
+        assert!(x.is_finite() && y.is_finite() && ((x * x + y * y) - 1.0).abs() < 1e-12);
+        let tiny = [Point::new(0.3, 0.3), Point::new(0.3, 0.3 + 5e-324)];
+        crafted.witness.through = [Point::new(0.0, 0.0), Point::new(5e-324, 5e-324)];
+        let (_, direction) = witness_moves(&tiny, &crafted);
+        assert!(direction.is_none_or(|(x, y)| x.is_finite() && y.is_finite()));
     }
 
     #[test]
@@ -207,8 +247,8 @@ mod tests {
         assert_eq!(a, b);
         assert_eq!(a.evaluations, 400);
         let start_value = brute::discrepancy(&SampleSet::new(start).unwrap()).value;
-        let checked = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap()).value;
-        assert!((checked - a.discrepancy.value).abs() < 1e-12);
-        assert!(checked <= start_value);
+        let checked = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap());
+        assert_eq!(checked, a.discrepancy, "the reported result is the brute force's, bit for bit");
+        assert!(checked.value <= start_value);
     }
 }

@@ -17,7 +17,7 @@
 //! *References.* Chiu, Shirley and Wang, "Multi-jittered sampling", Graphics Gems IV (1994); Kensler,
 //! "Correlated multi-jittered sampling", Pixar TM 13-01 (2013); Burley, "Practical hash-based Owen
 //! scrambling", JCGT 9(4) (2020); Roberts, "The unreasonable effectiveness of quasirandom sequences"
-//! (2018); Mitchell, "Spectrally optimal sampling for distribution ray tracing", SIGGRAPH 1991.
+//! (2018); Yuksel, "Sample elimination for generating Poisson disk sample sets", CGF 34(2) (2015).
 
 pub mod low_discrepancy;
 pub mod poisson;
@@ -57,7 +57,7 @@ pub enum Kind {
     Fibonacci,
     /// Roberts' R2 Kronecker sequence.
     R2,
-    /// Poisson-disk by Mitchell's best candidate (toroidal distance).
+    /// Poisson-disk by weighted sample elimination (toroidal distance).
     Poisson,
 }
 
@@ -140,7 +140,7 @@ pub fn generate(kind: Kind, n: usize, seed: u64) -> Vec<Point> {
         Kind::SobolUnscrambled => low_discrepancy::sobol(n, None),
         Kind::Fibonacci => low_discrepancy::fibonacci(n),
         Kind::R2 => low_discrepancy::r2(n),
-        Kind::Poisson => poisson::best_candidate(n, seed),
+        Kind::Poisson => poisson::poisson_disk(n, seed),
     };
     debug_assert_eq!(points.len(), n);
     debug_assert!(points.iter().all(|p| (0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y)));
