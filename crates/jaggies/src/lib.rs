@@ -10,13 +10,17 @@ pub mod arrangement;
 pub mod construct;
 pub mod discrepancy;
 pub mod exact;
+pub mod memory;
 pub mod dual;
+pub mod error;
 pub mod predicates;
+pub mod progress;
 pub mod sample_set;
 pub mod sampling;
 pub mod search;
 pub mod text;
 
 pub use discrepancy::{Algorithm, Discrepancy, Evaluator, Side, Through, Witness};
+pub use error::Error;
 pub use predicates::{Point, Sign};
 pub use sample_set::{SampleSet, SampleSetError};

@@ -4,7 +4,9 @@
 //! numbers). Blank lines are ignored, and so is everything from `#` to the end of a line. The first
 //! non-blank line may be a header of two names (`x,y`, `u v`, `px py`, ...). Numbers are decimal
 //! floating point as Rust reads them (`0.5`, `.5`, `1e-300`, `5e-324`); each must be finite and in
-//! `[0, 1]`. Writing uses the shortest text that reads back to the same double.
+//! `[0, 1]`. A UTF-8 byte-order mark at the start is ignored. Errors quote at most
+//! [`QUOTED_CHARACTERS`] characters of the line. Writing uses the shortest text that reads back to
+//! the same double.
 
 use crate::predicates::Point;
 use crate::sample_set::{check_coordinate, SampleSet, SampleSetError};
@@ -32,6 +34,19 @@ fn error(line: usize, message: String) -> ParseError {
     ParseError { line: Some(line), message }
 }
 
+/// Errors quote at most this many characters of the offending text (a 1 MB line is not echoed).
+pub const QUOTED_CHARACTERS: usize = 60;
+
+/// `text` for an error message: whole if short, else its start and the number of characters left.
+fn quoted(text: &str) -> String {
+    let count = text.chars().count();
+    if count <= QUOTED_CHARACTERS {
+        return text.to_string();
+    }
+    let start: String = text.chars().take(QUOTED_CHARACTERS).collect();
+    format!("{start}… ({} more characters)", count - QUOTED_CHARACTERS)
+}
+
 /// True for a header field: a name such as `x`, `px` or `sample_y`.
 fn is_name(field: &str) -> bool {
     let mut chars = field.chars();
@@ -57,6 +72,7 @@ fn split_fields(content: &str) -> Vec<&str> {
 
 /// Reads a sample set from text.
 pub fn parse_points(text: &str) -> Result<SampleSet, ParseError> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut points = Vec::new();
     let mut seen_data_line = false;
     for (index, raw) in text.lines().enumerate() {
@@ -76,26 +92,26 @@ pub fn parse_points(text: &str) -> Result<SampleSet, ParseError> {
             continue; // a header such as `x,y`
         }
         if fields.iter().any(|f| f.is_empty()) {
-            return Err(error(line_number, format!("empty field in '{content}'")));
+            return Err(error(line_number, format!("empty field in '{}'", quoted(content))));
         }
         if fields.len() != 2 {
             return Err(error(
                 line_number,
-                format!("expected two numbers (x and y), found {} field(s) in '{content}'", fields.len()),
+                format!("expected two numbers (x and y), found {} field(s) in '{}'", fields.len(), quoted(content)),
             ));
         }
         let mut xy = [0.0f64; 2];
         for (k, (field, axis)) in fields.iter().zip(['x', 'y']).enumerate() {
             let value: f64 = field
                 .parse()
-                .map_err(|_| error(line_number, format!("{axis}: '{field}' is not a number")))?;
+                .map_err(|_| error(line_number, format!("{axis}: '{}' is not a number", quoted(field))))?;
             xy[k] = check_coordinate(points.len(), axis, value).map_err(|e| match e {
                 SampleSetError::NotFinite { .. } => {
-                    error(line_number, format!("{axis}: '{field}' is not a finite number"))
+                    error(line_number, format!("{axis}: '{}' is not a finite number", quoted(field)))
                 }
                 SampleSetError::OutOfPixel { .. } => error(
                     line_number,
-                    format!("{axis} = {field} is outside the pixel [0, 1]"),
+                    format!("{axis} = {} is outside the pixel [0, 1]", quoted(field)),
                 ),
                 SampleSetError::Empty => unreachable!("a coordinate check never reports an empty set"),
             })?;
@@ -130,6 +146,17 @@ pub fn format_significant(v: f64, digits: usize) -> String {
     let exponent: i32 = scientific.rsplit('e').next().and_then(|e| e.parse().ok()).expect("an exponent");
     let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
     format!("{v:.decimals$}")
+}
+
+/// `v` rounded to `digits` significant digits, without trailing zeros: `0.125`, `0.0938`, `0`,
+/// for labels (where 17 digits do not fit and `0.12` for `0.125` misleads).
+pub fn format_short(v: f64, digits: usize) -> String {
+    let text = format_significant(v, digits);
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
 }
 
 /// Writes points in the text format, one `x y` per line, with an optional comment header.
@@ -198,6 +225,19 @@ mod tests {
     }
 
     #[test]
+    fn a_byte_order_mark_is_ignored_and_long_lines_are_not_echoed() {
+        // A file saved by an editor that writes a BOM: '\u{feff}0.25' was "not a number".
+        let set = parse_points("\u{feff}0.25 0.5\n0.75 0.5\n").unwrap();
+        assert_eq!(set.points()[0], Point::new(0.25, 0.5));
+        let long = format!("0.5 {}\n", "9".repeat(1_000_000));
+        let e = err(&long);
+        assert!(e.message.len() < 200, "{} bytes of message", e.message.len());
+        assert!(e.message.contains("more characters"), "{e}");
+        let many = format!("{}\n", "0.5 ".repeat(100_000));
+        assert!(err(&many).message.len() < 200);
+    }
+
+    #[test]
     fn significant_digits() {
         assert_eq!(format_significant(0.185546875, 17), "0.18554687500000000");
         assert_eq!(format_significant(1.0, 17), "1.0000000000000000");
@@ -206,6 +246,10 @@ mod tests {
         assert_eq!(format_significant(0.1, 3), "0.100");
         assert_eq!(format_significant(0.09999, 2), "0.10");
         assert_eq!(format_significant(12.5, 3), "12.5");
+        assert_eq!(format_short(0.125, 3), "0.125");
+        assert_eq!(format_short(0.0, 3), "0");
+        assert_eq!(format_short(0.09375, 3), "0.0938");
+        assert_eq!(format_short(1.0, 3), "1");
         // 17 significant digits identify the double.
         let v = 0.1666666666666667_f64;
         assert_eq!(format_significant(v, 17).parse::<f64>().unwrap(), v);

@@ -102,19 +102,25 @@ pub struct Counts {
 pub struct TooLarge {
     pub lines: usize,
     pub estimated_bytes: usize,
+    /// The limit that was exceeded: the caller's, or less if less is available.
     pub limit_bytes: usize,
+    /// What set the limit: `None` for the caller's own limit.
+    pub limited_by: Option<crate::memory::Source>,
 }
 
 impl std::fmt::Display for TooLarge {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let gib = |b: usize| b as f64 / (1u64 << 30) as f64;
+        use crate::memory::format_bytes;
+        let limit = match self.limited_by {
+            None => format!("the memory limit of {}", format_bytes(self.limit_bytes as u64)),
+            Some(source) => format!("the {} this process can use ({source})", format_bytes(self.limit_bytes as u64)),
+        };
         write!(
             f,
-            "the arrangement of {} lines needs about {:.2} GiB, over the memory limit of {:.2} GiB; \
-             use the angular algorithm (O(n) memory, same exact result) or raise the limit",
+            "the arrangement of {} lines needs about {}, over {limit}; use the angular algorithm \
+             (O(n) memory, the same exact result) or raise the limit",
             self.lines,
-            gib(self.estimated_bytes),
-            gib(self.limit_bytes)
+            format_bytes(self.estimated_bytes as u64),
         )
     }
 }
@@ -140,15 +146,46 @@ impl Arrangement {
             + levels::Levels::bytes_for(v)
     }
 
+    /// Whether an arrangement of `lines` distinct lines fits in `limit` bytes and in the memory this
+    /// process can use ([`crate::memory::available`]), before anything is allocated.
+    pub fn check_memory(lines: usize, limit: usize) -> Result<(), TooLarge> {
+        let estimated_bytes = Arrangement::estimated_bytes(lines);
+        let refuse = |limit_bytes: usize, limited_by| Err(TooLarge { lines, estimated_bytes, limit_bytes, limited_by });
+        if estimated_bytes > limit {
+            return refuse(limit, None);
+        }
+        if let Some((available, source)) = crate::memory::available() {
+            if estimated_bytes as u64 > available {
+                return refuse(available as usize, Some(source));
+            }
+        }
+        if !crate::memory::can_allocate(estimated_bytes) {
+            return refuse(estimated_bytes, Some(crate::memory::Source::Allocation));
+        }
+        Ok(())
+    }
+
     /// The arrangement of the dual lines of `d`'s points, inserted in their (lexicographic) order:
     /// by increasing slope, so that each line enters at the bottom of the frame.
     pub fn from_distinct(d: &Distinct) -> Arrangement {
+        Arrangement::from_distinct_with_progress(d, &crate::progress::Quiet).expect("quiet progress never cancels")
+    }
+
+    /// As [`Arrangement::from_distinct`], reporting each inserted line to `progress` and stopping
+    /// when it asks.
+    pub fn from_distinct_with_progress(
+        d: &Distinct,
+        progress: &dyn crate::progress::Progress,
+    ) -> Result<Arrangement, crate::progress::Cancelled> {
         let (v, e, f) = element_bounds(d.len());
         let mut arrangement = Arrangement::with_capacity(d.len(), v, e, f);
         for (&p, &w) in d.points.iter().zip(&d.weights) {
             arrangement.insert(p, w);
+            if !progress.advance(1) {
+                return Err(crate::progress::Cancelled);
+            }
         }
-        arrangement
+        Ok(arrangement)
     }
 
     /// An empty arrangement with reserved room.

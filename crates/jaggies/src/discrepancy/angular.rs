@@ -49,6 +49,7 @@
 use super::{boundary_partners, distinct, fractions, Best, Contender, Discrepancy, Through};
 use crate::construct::{area_left_of, area_left_of_chord, coordinates_are_regular, Edge};
 use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
+use crate::progress::{Cancelled, Progress, Quiet};
 use crate::sample_set::{Distinct, SampleSet};
 use rayon::prelude::*;
 use std::cmp::Ordering;
@@ -93,28 +94,38 @@ struct Candidate {
 
 /// The exact half-plane discrepancy, by rotational sweeps.
 pub fn discrepancy(set: &SampleSet) -> Discrepancy {
+    discrepancy_with_progress(set, &Quiet).expect("quiet progress never cancels")
+}
+
+/// As [`discrepancy`], reporting each centre's sweep to `progress` (in units of the centre's
+/// multiplicity: `n` units in all) and stopping when it asks.
+pub fn discrepancy_with_progress(set: &SampleSet, progress: &dyn Progress) -> Result<Discrepancy, Cancelled> {
     let d = distinct(set);
     let fractions = fractions(d.n);
     let weights = weights_with_partners(&d);
     let regular = coordinates_are_regular(&d.points);
     if d.len() < PARALLEL_MIN_POINTS {
-        return discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
+        let result = discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
+        return if progress.advance(d.n as u64) { Ok(result) } else { Err(Cancelled) };
     }
     // Each rayon split sweeps a contiguous range of centres with one running best (which makes the
-    // pruning stronger); splits merge in order, ties to the left. The first strict maximum in centre
-    // order is what a sequential scan finds too, so the result does not depend on the splitting.
+    // pruning stronger); the contenders of all splits are merged, and the exact maximum and its
+    // tie-break do not depend on the splitting.
     (0..d.len())
         .into_par_iter()
-        .fold(
+        .try_fold(
             || (Scratch::default(), Best::new(&fractions)),
             |(mut scratch, mut best), i| {
+                if !progress.advance(d.weights[i] as u64) {
+                    return Err(Cancelled);
+                }
                 sweep(&d, &weights, i, regular, &mut scratch, &mut best);
-                (scratch, best)
+                Ok((scratch, best))
             },
         )
-        .map(|(_, best)| best)
-        .reduce(|| Best::new(&fractions), Best::merge)
-        .finish(&d)
+        .map(|r| r.map(|(_, best)| best))
+        .try_reduce(|| Best::new(&fractions), |a, b| Ok(a.merge(b)))
+        .map(|best| best.finish(&d))
 }
 
 /// Sequential, with caller-provided buffers (`weights` from [`weights_with_partners`]): the inner

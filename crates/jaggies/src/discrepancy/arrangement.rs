@@ -9,20 +9,29 @@
 
 use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
 use crate::arrangement::{levels::levels, Arrangement, TooLarge, VertexKind};
+use crate::error::Error;
+use crate::progress::{Progress, Quiet};
 use crate::sample_set::SampleSet;
 
 /// The default limit on the arrangement's memory: 4 GiB.
 pub const DEFAULT_MEMORY_LIMIT: usize = 4 << 30;
 
 /// The exact half-plane discrepancy from the arrangement's levels, or [`TooLarge`] when the
-/// arrangement would need more than `memory_limit` bytes.
+/// arrangement would need more than `memory_limit` bytes (or more than is available).
 pub fn discrepancy(set: &SampleSet, memory_limit: usize) -> Result<Discrepancy, TooLarge> {
-    let d = distinct(set);
-    let estimated_bytes = Arrangement::estimated_bytes(d.len());
-    if estimated_bytes > memory_limit {
-        return Err(TooLarge { lines: d.len(), estimated_bytes, limit_bytes: memory_limit });
+    match discrepancy_with_progress(set, memory_limit, &Quiet) {
+        Ok(d) => Ok(d),
+        Err(Error::TooLarge(e)) => Err(e),
+        Err(e) => unreachable!("only a quiet progress and a memory refusal here: {e}"),
     }
-    let arrangement = Arrangement::from_distinct(&d);
+}
+
+/// As [`discrepancy`], reporting each line inserted into the arrangement to `progress` (one unit
+/// per distinct point) and stopping when it asks: [`Error::TooLarge`] or [`Error::Cancelled`].
+pub fn discrepancy_with_progress(set: &SampleSet, memory_limit: usize, progress: &dyn Progress) -> Result<Discrepancy, Error> {
+    let d = distinct(set);
+    Arrangement::check_memory(d.len(), memory_limit)?;
+    let arrangement = Arrangement::from_distinct_with_progress(&d, progress)?;
     let levels = levels(&arrangement);
     let fractions = fractions(d.n);
     let mut best = Best::new(&fractions);

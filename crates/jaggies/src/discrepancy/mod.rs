@@ -4,7 +4,7 @@
 //!
 //! *What.* For a sample set `S` of `n` points in the pixel `U = [0,1]²` (a multiset),
 //! `D(S) = sup_h |area(h ∩ U) − |S ∩ h| / n|` over all open and closed half-planes `h`
-//! (`../shared/docs/halfplane-discrepancy.md`, copied in `docs/halfplane-discrepancy.md`). Every
+//! (`docs/halfplane-discrepancy.md`). Every
 //! algorithm returns the value together with a [`Witness`]: a half-plane, given by two exact points on
 //! its boundary line, that attains it, so that anyone can recount and recompute it.
 //!
