@@ -30,8 +30,9 @@
 //! ```
 //!
 //! Planes take `point` and `normal`; triangles `a`, `b`, `c`; polygons `vertices` (three or more,
-//! in one plane). Unknown keys are errors, and so are impossible values (a negative radius, a zero
-//! normal), named by their place in the file: `objects[2].radius`.
+//! in one plane). Unknown keys are errors, keys of another kind or shape too (`fov` on an
+//! orthographic camera, `normal` on a sphere), named with their table's line; and so are impossible
+//! values (a negative radius, a zero normal), named by their place in the file: `objects[2].radius`.
 
 use crate::camera::Camera;
 use crate::material::{CheckerAxes, Light, Material, Texture};
@@ -182,6 +183,11 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
+// The file's structure, as serde reads it. Cameras, lights and shapes are internally tagged enums
+// (by `kind` and `shape`): a key of another kind or shape (`fov` on an orthographic camera,
+// `normal` on a sphere) is an unknown field, named with its table's line. An object's material
+// fields sit beside its shape's; the shape's are flattened, so unknown keys reach its enum.
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SceneFile {
@@ -197,23 +203,18 @@ struct SceneFile {
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct CameraFile {
-    kind: String,
-    eye: Option<Vec3>,
-    target: Option<Vec3>,
-    up: Option<Vec3>,
-    fov: Option<f64>,
-    height: Option<f64>,
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum CameraFile {
+    Perspective { eye: Vec3, target: Vec3, up: Option<Vec3>, fov: f64 },
+    Orthographic { eye: Vec3, target: Vec3, up: Option<Vec3>, height: f64 },
+    Pixels {},
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct LightFile {
-    kind: String,
-    position: Option<Vec3>,
-    direction: Option<Vec3>,
-    intensity: Vec3,
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum LightFile {
+    Point { position: Vec3, intensity: Vec3 },
+    Directional { direction: Vec3, intensity: Vec3 },
 }
 
 #[derive(Deserialize)]
@@ -223,7 +224,14 @@ struct CheckerFile {
     b: Vec3,
     size: f64,
     #[serde(default)]
-    axes: Option<String>,
+    axes: Option<CheckerAxesFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum CheckerAxesFile {
+    Xz,
+    Xy,
 }
 
 #[derive(Deserialize)]
@@ -239,30 +247,35 @@ struct HalfPlaneFile {
 }
 
 #[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename_all = "lowercase")]
+enum MaterialFile {
+    Constant,
+    Lambert,
+}
+
+#[derive(Deserialize)]
 struct ObjectFile {
-    shape: String,
-    material: String,
+    material: MaterialFile,
     color: Option<Vec3>,
     checker: Option<CheckerFile>,
     halfplane: Option<HalfPlaneFile>,
-    center: Option<Vec3>,
-    radius: Option<f64>,
-    point: Option<Vec3>,
-    normal: Option<Vec3>,
-    a: Option<Vec3>,
-    b: Option<Vec3>,
-    c: Option<Vec3>,
-    vertices: Option<Vec<Vec3>>,
+    #[serde(flatten)]
+    shape: ShapeFile,
+}
+
+#[derive(Deserialize)]
+#[serde(tag = "shape", rename_all = "lowercase", deny_unknown_fields)]
+enum ShapeFile {
+    Sphere { center: Vec3, radius: f64 },
+    Plane { point: Vec3, normal: Vec3 },
+    Triangle { a: Vec3, b: Vec3, c: Vec3 },
+    Polygon { vertices: Vec<Vec3> },
 }
 
 fn invalid(field: impl Into<String>, message: impl Into<String>) -> SceneError {
     SceneError::Invalid { field: field.into(), message: message.into() }
 }
 
-fn need<T>(value: Option<T>, field: String) -> Result<T, SceneError> {
-    value.ok_or_else(|| invalid(field, "missing"))
-}
 
 fn finite(v: Vec3) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
@@ -282,8 +295,8 @@ fn colour(v: Vec3, field: String) -> Result<Vec3, SceneError> {
     Ok(v)
 }
 
-fn point(v: Option<Vec3>, field: String) -> Result<Vec3, SceneError> {
-    let v = need(v, field.clone())?;
+
+fn finite_point(v: Vec3, field: String) -> Result<Vec3, SceneError> {
     if !finite(v) {
         return Err(invalid(field, "must be finite"));
     }
@@ -292,45 +305,46 @@ fn point(v: Option<Vec3>, field: String) -> Result<Vec3, SceneError> {
 
 impl SceneFile {
     fn build(self) -> Result<Scene, SceneError> {
-        let c = &self.camera;
-        let up = nonzero(c.up.unwrap_or(Vec3::new(0.0, 1.0, 0.0)), "camera.up".into())?;
-        let camera = match c.kind.as_str() {
-            "pixels" => Camera::Pixels,
-            "perspective" | "orthographic" => {
-                let eye = point(c.eye, "camera.eye".into())?;
-                let target = point(c.target, "camera.target".into())?;
+        let camera = match self.camera {
+            CameraFile::Pixels {} => Camera::Pixels,
+            CameraFile::Perspective { eye, target, up, .. } | CameraFile::Orthographic { eye, target, up, .. } => {
+                let eye = finite_point(eye, "camera.eye".into())?;
+                let target = finite_point(target, "camera.target".into())?;
+                let up = nonzero(up.unwrap_or(Vec3::new(0.0, 1.0, 0.0)), "camera.up".into())?;
                 if (target - eye).length() == 0.0 {
                     return Err(invalid("camera.target", "must differ from camera.eye"));
                 }
                 if (target - eye).normalized().cross(up.normalized()).length() < 1e-9 {
                     return Err(invalid("camera.up", "must not be parallel to the viewing direction"));
                 }
-                if c.kind == "perspective" {
-                    let fov_y = need(c.fov, "camera.fov".into())?;
-                    if !(fov_y > 0.0 && fov_y < 180.0) {
-                        return Err(invalid("camera.fov", "degrees, between 0 and 180"));
+                match self.camera {
+                    CameraFile::Perspective { fov, .. } => {
+                        if !(fov > 0.0 && fov < 180.0) {
+                            return Err(invalid("camera.fov", "degrees, between 0 and 180"));
+                        }
+                        Camera::Perspective { eye, target, up, fov_y: fov }
                     }
-                    Camera::Perspective { eye, target, up, fov_y }
-                } else {
-                    let height = need(c.height, "camera.height".into())?;
-                    if !(height > 0.0 && height.is_finite()) {
-                        return Err(invalid("camera.height", "must be positive"));
+                    CameraFile::Orthographic { height, .. } => {
+                        if !(height > 0.0 && height.is_finite()) {
+                            return Err(invalid("camera.height", "must be positive"));
+                        }
+                        Camera::Orthographic { eye, target, up, height }
                     }
-                    Camera::Orthographic { eye, target, up, height }
+                    CameraFile::Pixels {} => unreachable!("matched above"),
                 }
             }
-            other => return Err(invalid("camera.kind", format!("'{other}' (expected perspective, orthographic or pixels)"))),
         };
         let mut lights = Vec::new();
         for (k, l) in self.lights.into_iter().enumerate() {
             let f = |name: &str| format!("lights[{k}].{name}");
-            let intensity = colour(l.intensity, f("intensity"))?;
-            lights.push(match l.kind.as_str() {
-                "point" => Light::Point { position: point(l.position, f("position"))?, intensity },
-                "directional" => {
-                    Light::Directional { direction: nonzero(need(l.direction, f("direction"))?, f("direction"))?.normalized(), intensity }
+            lights.push(match l {
+                LightFile::Point { position, intensity } => {
+                    Light::Point { position: finite_point(position, f("position"))?, intensity: colour(intensity, f("intensity"))? }
                 }
-                other => return Err(invalid(f("kind"), format!("'{other}' (expected point or directional)"))),
+                LightFile::Directional { direction, intensity } => Light::Directional {
+                    direction: nonzero(direction, f("direction"))?.normalized(),
+                    intensity: colour(intensity, f("intensity"))?,
+                },
             });
         }
         let mut objects = Vec::new();
@@ -342,10 +356,9 @@ impl SceneFile {
                     if !(ch.size > 0.0 && ch.size.is_finite()) {
                         return Err(invalid(f("checker.size"), "must be positive"));
                     }
-                    let axes = match ch.axes.as_deref() {
-                        None | Some("xz") => CheckerAxes::XZ,
-                        Some("xy") => CheckerAxes::XY,
-                        Some(other) => return Err(invalid(f("checker.axes"), format!("'{other}' (expected xz or xy)"))),
+                    let axes = match ch.axes {
+                        None | Some(CheckerAxesFile::Xz) => CheckerAxes::XZ,
+                        Some(CheckerAxesFile::Xy) => CheckerAxes::XY,
                     };
                     Texture::Checker { a: colour(ch.a, f("checker.a"))?, b: colour(ch.b, f("checker.b"))?, size: ch.size, axes }
                 }
@@ -364,32 +377,28 @@ impl SceneFile {
                 (None, None, None) => return Err(invalid(f("color"), "missing (or give checker or halfplane)")),
                 _ => return Err(invalid(f("color"), "give one of color, checker and halfplane")),
             };
-            let material = match o.material.as_str() {
-                "constant" => Material::Constant(texture),
-                "lambert" => Material::Lambert(texture),
-                other => return Err(invalid(f("material"), format!("'{other}' (expected constant or lambert)"))),
+            let material = match o.material {
+                MaterialFile::Constant => Material::Constant(texture),
+                MaterialFile::Lambert => Material::Lambert(texture),
             };
-            let shape = match o.shape.as_str() {
-                "sphere" => {
-                    let radius = need(o.radius, f("radius"))?;
+            let shape = match o.shape {
+                ShapeFile::Sphere { center, radius } => {
                     if !(radius > 0.0 && radius.is_finite()) {
                         return Err(invalid(f("radius"), "must be positive"));
                     }
-                    Shape::Sphere { center: point(o.center, f("center"))?, radius }
+                    Shape::Sphere { center: finite_point(center, f("center"))?, radius }
                 }
-                "plane" => Shape::Plane {
-                    point: point(o.point, f("point"))?,
-                    normal: nonzero(need(o.normal, f("normal"))?, f("normal"))?.normalized(),
-                },
-                "triangle" => {
-                    let (a, b, c) = (point(o.a, f("a"))?, point(o.b, f("b"))?, point(o.c, f("c"))?);
+                ShapeFile::Plane { point, normal } => {
+                    Shape::Plane { point: finite_point(point, f("point"))?, normal: nonzero(normal, f("normal"))?.normalized() }
+                }
+                ShapeFile::Triangle { a, b, c } => {
+                    let (a, b, c) = (finite_point(a, f("a"))?, finite_point(b, f("b"))?, finite_point(c, f("c"))?);
                     if (b - a).cross(c - a).length() == 0.0 {
                         return Err(invalid(f("c"), "the three corners are collinear"));
                     }
                     Shape::Triangle { a, b, c }
                 }
-                "polygon" => {
-                    let vertices = need(o.vertices, f("vertices"))?;
+                ShapeFile::Polygon { vertices } => {
                     if vertices.len() < 3 || vertices.iter().any(|&v| !finite(v)) {
                         return Err(invalid(f("vertices"), "at least three finite vertices"));
                     }
@@ -405,7 +414,6 @@ impl SceneFile {
                     }
                     shape
                 }
-                other => return Err(invalid(f("shape"), format!("'{other}' (expected sphere, plane, triangle or polygon)"))),
             };
             objects.push(Object { shape, material });
         }

@@ -185,9 +185,16 @@ fn scene_files_load_and_bad_ones_say_where() {
     let m = message(&good.replace("fov = 45", "fov = 200"));
     assert!(m.starts_with("camera.fov"), "{m}");
     let m = message(&good.replace("material = \"lambert\"\n        color", "material = \"shiny\"\n        color"));
-    assert!(m.contains("objects[0].material") && m.contains("shiny"), "{m}");
+    assert!(m.contains("line 16") && m.contains("shiny") && m.contains("lambert"), "{m}");
     let m = message("[camera]\nkind = \"fisheye\"\n");
-    assert!(m.contains("camera.kind"), "{m}");
+    assert!(m.contains("fisheye") && m.contains("perspective"), "{m}");
+    // A key of another shape or kind is an error with its table's line.
+    let m = message(&good.replace("radius = 0.5", "radius = 0.5\n        normal = [0, 1, 0]"));
+    assert!(m.contains("unknown field `normal`") && m.contains("line 12"), "{m}");
+    let m = message("[camera]\nkind = \"orthographic\"\neye = [0, 0, 0]\ntarget = [0, 0, -1]\nheight = 2\nfov = 40\n");
+    assert!(m.contains("unknown field `fov`") && m.contains("line 1"), "{m}");
+    let m = message(&good.replace("shape = \"plane\"", "shape = \"cone\""));
+    assert!(m.contains("cone") && m.contains("sphere"), "{m}");
 }
 
 #[test]
