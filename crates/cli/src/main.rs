@@ -2,6 +2,7 @@
 //! progress, and reports; everything it computes comes from the library crates.
 #![forbid(unsafe_code)]
 
+mod args;
 mod commands;
 mod error;
 mod figures;
@@ -15,8 +16,8 @@ use error::CliError;
 #[derive(Parser, Debug)]
 #[command(name = "jaggies", version, about = "Exact half-plane discrepancy of supersampling patterns")]
 struct Cli {
-    /// Worker threads (default: all cores).
-    #[arg(long, global = true)]
+    /// Worker threads, 1 to max(256, 4 × cores) (default: all cores). Results never depend on it.
+    #[arg(long, global = true, value_name = "N")]
     threads: Option<usize>,
     #[command(subcommand)]
     command: Command,
@@ -44,10 +45,24 @@ enum Command {
     Demo(commands::demo::Args),
 }
 
+/// The most threads `--threads` takes: more only cost time to start (100,000 took minutes and then
+/// aborted).
+fn max_threads() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
+    (4 * cores).max(256)
+}
+
 fn run(cli: Cli) -> error::Result<()> {
     if let Some(threads) = cli.threads {
         if threads == 0 {
             return Err(error::input("--threads: must be at least 1"));
+        }
+        if threads > max_threads() {
+            return Err(error::input(format!(
+                "--threads {threads}: at most {} (this machine has {} cores)",
+                max_threads(),
+                std::thread::available_parallelism().map_or(1, |c| c.get())
+            )));
         }
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -73,8 +88,15 @@ fn main() {
     std::panic::set_hook(Box::new(|info| {
         eprintln!("jaggies: internal error: {info}");
     }));
+    // Ctrl-C: remove the temporary files and directories of unfinished outputs, then stop (130,
+    // the shell's code for an interrupt).
+    let _ = ctrlc::set_handler(|| {
+        output::remove_pending();
+        eprintln!("jaggies: interrupted");
+        std::process::exit(130);
+    });
     let code = match std::panic::catch_unwind(|| run(cli)) {
-        Ok(Ok(())) => 0,
+        Ok(Ok(())) | Ok(Err(CliError::BrokenPipe)) => 0,
         Ok(Err(e)) => {
             eprintln!("jaggies: {e}");
             e.exit_code()

@@ -36,11 +36,14 @@ fn temp_file(name: &str, contents: &str) -> std::path::PathBuf {
 const GRID_2: &str = "0.25 0.25\n0.25 0.75\n0.75 0.25\n0.75 0.75\n";
 
 #[test]
-fn plain_output_is_the_value_with_17_significant_digits() {
-    for algorithm in ["brute", "angular"] {
+fn plain_output_is_the_shortest_text_of_the_correctly_rounded_value() {
+    for algorithm in ["brute", "angular", "arrangement"] {
         let o = jaggies(&["discrepancy", "--algorithm", algorithm], GRID_2);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        assert_eq!(stdout(&o), "0.25000000000000000\n");
+        assert_eq!(stdout(&o), "0.25\n");
+        // The example: the exact value is the double 0.6 itself, not the next one up.
+        let o = jaggies(&["discrepancy", "--algorithm", algorithm], "0.1 0.6\n0.8 0.6\n");
+        assert_eq!(stdout(&o), "0.6\n", "{algorithm}");
     }
 }
 
@@ -52,8 +55,9 @@ fn json_output_has_the_documented_fields() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["n"], 16);
     assert_eq!(v["algorithm"], "angular");
-    // 95/512 exactly (the shared note's known value).
+    // 95/512 exactly (the shared note's known value), as a double and as the exact rational.
     assert_eq!(v["discrepancy"].as_f64().unwrap(), 95.0 / 512.0);
+    assert_eq!(v["exact"], "95/512");
     assert!(v["seconds"].as_f64().unwrap() >= 0.0);
     let w = &v["witness"];
     assert_eq!(w["through"].as_array().unwrap().len(), 2);
@@ -165,6 +169,6 @@ fn the_three_algorithms_agree_on_the_command_line() {
     let example = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/hammersley-16.txt");
     for algorithm in ["brute", "angular", "arrangement"] {
         let o = jaggies(&["discrepancy", "--algorithm", algorithm, example], "");
-        assert_eq!(stdout(&o), "0.18554687500000000\n", "{algorithm}");
+        assert_eq!(stdout(&o), "0.185546875\n", "{algorithm}");
     }
 }

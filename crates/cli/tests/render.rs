@@ -64,7 +64,10 @@ fn bad_scenes_and_arguments_exit_2_naming_the_problem() {
     let cases = [
         ("[camera]\nkind = \"pixels\"\n[[objects]]\nshape = \"sphere\"\ncenter = [0, 0, 0]\nradius = 0\nmaterial = \"constant\"\ncolor = [1, 1, 1]\n", "objects[0].radius"),
         ("[camera]\nkind = \"pixels\"\n\n[[objects]\n", "line 4"),
-        ("[camera]\nkind = \"perspective\"\neye = [0, 0, 0]\ntarget = [0, 0, -1]\n", "camera.fov"),
+        ("[camera]\nkind = \"perspective\"\neye = [0, 0, 0]\ntarget = [0, 0, -1]\n", "missing field `fov`"),
+        // Keys of another kind or shape were accepted silently.
+        ("[camera]\nkind = \"orthographic\"\neye = [0, 0, 0]\ntarget = [0, 0, -1]\nheight = 2\nfov = 40\n", "unknown field `fov`"),
+        ("[camera]\nkind = \"pixels\"\n[[objects]]\nshape = \"sphere\"\ncenter = [0, 0, 0]\nradius = 1\nnormal = [0, 1, 0]\nmaterial = \"constant\"\ncolor = [1, 1, 1]\n", "unknown field `normal`"),
         ("[camera]\nkind = \"pixels\"\nlens = 3\n", "lens"),
     ];
     for (k, (text, expected)) in cases.iter().enumerate() {

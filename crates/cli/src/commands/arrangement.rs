@@ -3,7 +3,8 @@
 use crate::error::{input, Result};
 use crate::figures::arrangement::arrangement_svg;
 use crate::input::read_sample_set;
-use crate::output::{parse_bytes, peak_rss_bytes, write_atomically};
+use crate::output::{parse_bytes, peak_rss_bytes, print, print_json, OutputFile};
+use crate::progress;
 use jaggies::arrangement::{levels::levels, Arrangement};
 use jaggies::sample_set::Distinct;
 use serde_json::json;
@@ -15,11 +16,13 @@ pub struct Args {
     /// Print a JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Also draw the arrangement, vertices coloured by level, beside the points (SVG).
-    #[arg(long, value_name = "FILE")]
+    /// Also draw the arrangement, vertices coloured by level, beside the points (an .svg file; at
+    /// most 200,000 crossings, about 630 points).
+    #[arg(long, value_name = "FILE.svg")]
     pub svg: Option<PathBuf>,
-    /// Memory the arrangement may use (bytes, or with K, M, G, T); larger sets are refused.
-    #[arg(long, value_parser = parse_bytes, default_value = "4G")]
+    /// Memory the arrangement may use (bytes, or with K, M, G, T); larger sets, or sets that need
+    /// more than the machine has free, are refused.
+    #[arg(long, value_parser = parse_bytes, default_value = "4G", value_name = "BYTES")]
     pub memory_limit: usize,
     /// The sample set; `-` or nothing for standard input.
     pub file: Option<PathBuf>,
@@ -31,32 +34,43 @@ const MAX_DRAWN_CROSSINGS: usize = 200_000;
 pub fn run(args: &Args) -> Result<()> {
     let set = read_sample_set(args.file.as_deref())?;
     let d = Distinct::new(set.points());
-    let estimated = Arrangement::estimated_bytes(d.len());
-    if estimated > args.memory_limit {
-        let refusal = jaggies::arrangement::TooLarge { lines: d.len(), estimated_bytes: estimated, limit_bytes: args.memory_limit };
-        return Err(input(refusal.to_string()));
-    }
+    // Everything that can be refused is refused before the work: the picture's name and size (at
+    // most m(m − 1)/2 crossings), and the memory.
+    let svg = match &args.svg {
+        Some(path) => {
+            if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
+                return Err(input(format!("{}: the picture is SVG; its name must end in .svg", path.display())));
+            }
+            let bound = d.len() * d.len().saturating_sub(1) / 2;
+            if bound > MAX_DRAWN_CROSSINGS {
+                return Err(input(format!(
+                    "{}: {} points may make {bound} crossings, too many to draw (at most {MAX_DRAWN_CROSSINGS}, about 630 points); \
+                     leave out --svg for the counts",
+                    path.display(),
+                    d.len()
+                )));
+            }
+            Some(OutputFile::prepare(path)?)
+        }
+        None => None,
+    };
+    Arrangement::check_memory(d.len(), args.memory_limit).map_err(|e| input(e.to_string()))?;
     let start = Instant::now();
-    let arrangement = Arrangement::from_distinct(&d);
+    let bar = progress::bar(d.len() as u64, "building the arrangement");
+    let arrangement = Arrangement::from_distinct_with_progress(&d, &bar)?;
+    bar.finish_and_clear();
     let built = start.elapsed().as_secs_f64();
     let levels = levels(&arrangement);
     let seconds = start.elapsed().as_secs_f64();
     let counts = arrangement.counts();
     let (max_level, level_sum) = levels.statistics(&arrangement);
-    if let Some(path) = &args.svg {
-        if counts.vertices > MAX_DRAWN_CROSSINGS {
-            return Err(input(format!(
-                "{}: {} crossings are too many to draw (at most {MAX_DRAWN_CROSSINGS}, about 630 points)",
-                path.display(),
-                counts.vertices
-            )));
-        }
-        write_atomically(path, arrangement_svg(&arrangement, &levels, set.points()).as_bytes())?;
+    if let Some(file) = svg {
+        file.write(arrangement_svg(&arrangement, &levels, set.points()).as_bytes())?;
     }
     let visits = arrangement.zone_visits();
     let worst_zone = visits.iter().enumerate().skip(1).map(|(i, &v)| v as f64 / i as f64).fold(0.0, f64::max);
     if args.json {
-        let out = json!({
+        print_json(&json!({
             "n": set.len(),
             "lines": counts.lines,
             "vertices": counts.vertices,
@@ -70,15 +84,11 @@ pub fn run(args: &Args) -> Result<()> {
             "peak_rss_bytes": peak_rss_bytes(),
             "build_seconds": built,
             "seconds": seconds,
-        });
-        println!("{}", serde_json::to_string_pretty(&out).expect("JSON of numbers"));
+        }))
     } else {
-        println!("lines {}", counts.lines);
-        println!("vertices {}", counts.vertices);
-        println!("edges {}", counts.edges);
-        println!("faces {}", counts.faces);
-        println!("max_level {max_level}");
-        println!("level_sum {level_sum}");
+        print(&format!(
+            "lines {}\nvertices {}\nedges {}\nfaces {}\nmax_level {max_level}\nlevel_sum {level_sum}\n",
+            counts.lines, counts.vertices, counts.edges, counts.faces
+        ))
     }
-    Ok(())
 }

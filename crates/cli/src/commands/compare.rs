@@ -4,7 +4,7 @@
 use crate::commands::plot::render;
 use crate::error::{input, Result};
 use crate::figures::loglog::{self, Series, PALETTE};
-use crate::output::write_atomically;
+use crate::output::{print, OutputFile};
 use crate::progress;
 use jaggies::sampling::{generate, Kind};
 use jaggies::search::{best_of, optimize};
@@ -68,6 +68,11 @@ pub fn run(args: &Args) -> Result<()> {
         return Err(input("--seeds, --search-seeds and --candidates must be positive"));
     }
     std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
+    // Every output is checked before the work, and written atomically after it.
+    let outputs: Vec<OutputFile> = ["patterns.png", "patterns.md", "patterns.csv", "patterns.json"]
+        .iter()
+        .map(|name| OutputFile::prepare(&args.out.join(name)))
+        .collect::<Result<_>>()?;
     let started = Instant::now();
     let k = args.candidates;
     let searches = 3 * args.search_seeds as usize * k;
@@ -223,11 +228,11 @@ pub fn run(args: &Args) -> Result<()> {
     let png = render(&png_path, loglog::WIDTH + 260.0, loglog::HEIGHT, |p| {
         loglog::draw(p, "exact half-plane discrepancy (mean over runs)", &series)
     })?;
-    write_atomically(&args.out.join("patterns.md"), md.as_bytes())?;
-    write_atomically(&args.out.join("patterns.csv"), csv.as_bytes())?;
-    write_atomically(&args.out.join("patterns.json"), serde_json::to_string_pretty(&document).expect("JSON").as_bytes())?;
-    write_atomically(&png_path, &png)?;
-    print!("{md}");
+    let json = serde_json::to_string_pretty(&document).expect("JSON");
+    for (file, bytes) in outputs.into_iter().zip([&png[..], md.as_bytes(), csv.as_bytes(), json.as_bytes()]) {
+        file.write(bytes)?;
+    }
+    print(&md)?;
     eprintln!("wrote {}/patterns.{{md,csv,json,png}} in {seconds:.1} s", args.out.display());
     Ok(())
 }

@@ -4,10 +4,10 @@
 
 use crate::commands::render::{resolve, PatternSpec, PerPixel, Resolved};
 use crate::error::{input, Result};
-use crate::output::write_atomically;
+use crate::output::{println, write_new, OutputDirectory};
 use crate::progress;
 use jaggies::sampling::Kind;
-use jaggies::text::format_significant;
+use jaggies::text::{format_short, format_significant};
 use jaggies_raster::{Canvas, Rgb};
 use jaggies_render::image::Image;
 use jaggies_render::reference::{analytic, edge_profile, errors, EdgeProfile, Errors};
@@ -91,7 +91,10 @@ pub fn run(args: &Args) -> Result<()> {
         return Err(input("--spp, --reference-spp and --candidates must be positive"));
     }
     let started = Instant::now();
-    std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
+    // Written into a temporary directory, moved into place at the end: an interrupted demo leaves
+    // nothing behind.
+    let output = OutputDirectory::prepare(&args.out)?;
+    let root = output.work().to_path_buf();
     let (w, h) = (args.width, args.height);
     // The 45° edge x + y = (w + h)/2 passes, in the pixels where i + j = (w + h)/2 − 1, exactly
     // through the anti-diagonal of a centred square grid: the grid's worst case, 1/(2√n).
@@ -107,6 +110,8 @@ pub fn run(args: &Args) -> Result<()> {
     bar.set_message("choosing patterns");
     let resolved: Vec<Resolved> =
         list.iter().map(|e| resolve(&e.spec, e.mode, args.spp, args.seed, args.candidates)).collect::<Result<_>>()?;
+    bar.set_message("the patterns' exact discrepancies");
+    let discrepancies: Vec<f64> = resolved.iter().map(|r| r.discrepancy(&|_| ())).collect();
     let mut report = Vec::new();
     for (name, scene, edge) in &scenes {
         bar.set_message(format!("{name}: reference"));
@@ -124,24 +129,24 @@ pub fn run(args: &Args) -> Result<()> {
                 render(scene, &settings, &|r| bar.inc(r as u64))
             }
         };
-        let directory = args.out.join(name);
+        let directory = root.join(name);
         std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
-        write_atomically(&directory.join("reference.png"), &reference.to_png())?;
+        write_new(&directory.join("reference.png"), &reference.to_png())?;
         let (cx, cy, cw, ch) = crop_window(name, w, h);
-        write_atomically(&directory.join("reference-crop4x.png"), &reference.crop_zoom(cx, cy, cw, ch, 4).to_png())?;
+        write_new(&directory.join("reference-crop4x.png"), &reference.crop_zoom(cx, cy, cw, ch, 4).to_png())?;
         let mut results = Vec::new();
-        for (entry, r) in list.iter().zip(&resolved) {
+        for ((entry, r), &discrepancy) in list.iter().zip(&resolved).zip(&discrepancies) {
             bar.set_message(format!("{name}: {}", entry.slug));
             let settings = Settings { width: w, height: h, patterns: r.patterns.clone() };
             let image = render(scene, &settings, &|rows| bar.inc(rows as u64));
-            write_atomically(&directory.join(format!("{}.png", entry.slug)), &image.to_png())?;
+            write_new(&directory.join(format!("{}.png", entry.slug)), &image.to_png())?;
             let crop = image.crop_zoom(cx, cy, cw, ch, 4);
-            write_atomically(&directory.join(format!("{}-crop4x.png", entry.slug)), &crop.to_png())?;
+            write_new(&directory.join(format!("{}-crop4x.png", entry.slug)), &crop.to_png())?;
             let edge_stats = edge.map(|e| edge_profile(&image, &reference, e.a, e.b));
             results.push(Result1 {
                 slug: entry.slug,
                 label: r.label.clone(),
-                discrepancy: r.discrepancy,
+                discrepancy,
                 errors: errors(&image, &reference),
                 edge: edge_stats,
                 crop,
@@ -151,12 +156,22 @@ pub fn run(args: &Args) -> Result<()> {
     }
     bar.finish_and_clear();
 
-    // The comparison image: a row per scene, the reference and then a column per pattern.
-    let (cell_w, cell_h) = (report[0].3.width, report[0].3.height);
+    // The comparison image: a row per scene, the reference and then a column per pattern. Columns
+    // are as wide as their labels need (at small widths the crops are narrower than the labels).
+    let label = |r: &Result1| format!("D={} e={}", format_short(r.discrepancy, 3), format_short(r.errors.max, 3));
+    let (crop_w, cell_h) = (report[0].3.width, report[0].3.height);
+    let widest = report
+        .iter()
+        .flat_map(|(_, _, results, _)| results.iter().flat_map(|r| [Canvas::text_width(r.slug, 1), Canvas::text_width(&label(r), 1)]))
+        .max()
+        .unwrap_or(0);
+    let cell_w = crop_w.max(widest + 4);
     let (label_h, gap, left) = (34usize, 6usize, 110usize);
     let columns = list.len() + 1;
-    let mut canvas = Canvas::new(left + columns * (cell_w + gap), 30 + report.len() * (cell_h + label_h + gap), Rgb::WHITE);
-    canvas.text(6, 8, 1, Rgb::BLACK, &format!("{} samples per pixel, 4x crops; D = exact half-plane discrepancy of the pattern, e = max error", args.spp));
+    let title = format!("{} samples per pixel, 4x crops; D = exact half-plane discrepancy of the pattern, e = max error", args.spp);
+    let width = (left + columns * (cell_w + gap)).max(Canvas::text_width(&title, 1) + 12);
+    let mut canvas = Canvas::new(width, 30 + report.len() * (cell_h + label_h + gap), Rgb::WHITE);
+    canvas.text(6, 8, 1, Rgb::BLACK, &title);
     for (row, (name, _, results, reference_crop)) in report.iter().enumerate() {
         let y = 30 + row * (cell_h + label_h + gap);
         canvas.text(6, (y + cell_h / 2) as i64, 1, Rgb::BLACK, name);
@@ -166,11 +181,10 @@ pub fn run(args: &Args) -> Result<()> {
             let x = left + (k + 1) * (cell_w + gap);
             canvas.blit(&r.crop.to_canvas(), x, y);
             canvas.text(x as i64, (y + cell_h + 6) as i64, 1, Rgb::BLACK, r.slug);
-            let stats = format!("D={} e={}", format_significant(r.discrepancy, 2), format_significant(r.errors.max, 2));
-            canvas.text(x as i64, (y + cell_h + 18) as i64, 1, Rgb::GREY, &stats);
+            canvas.text(x as i64, (y + cell_h + 18) as i64, 1, Rgb::GREY, &label(r));
         }
     }
-    write_atomically(&args.out.join("comparison.png"), &canvas.to_png())?;
+    write_new(&root.join("comparison.png"), &canvas.to_png())?;
 
     // The report.
     let seconds = started.elapsed().as_secs_f64();
@@ -301,8 +315,9 @@ pub fn run(args: &Args) -> Result<()> {
         "width": w, "height": h, "spp": args.spp, "candidates": args.candidates,
         "reference_spp": args.reference_spp, "seed": args.seed, "seconds": seconds, "scenes": json_scenes,
     });
-    write_atomically(&args.out.join("report.md"), md.as_bytes())?;
-    write_atomically(&args.out.join("report.json"), serde_json::to_string_pretty(&document).expect("JSON").as_bytes())?;
-    println!("{}/report.md, report.json, comparison.png and the images of each scene, in {seconds:.1} s", args.out.display());
+    write_new(&root.join("report.md"), md.as_bytes())?;
+    write_new(&root.join("report.json"), serde_json::to_string_pretty(&document).expect("JSON").as_bytes())?;
+    output.finish()?;
+    println(&format!("{}/report.md, report.json, comparison.png and the images of each scene, in {seconds:.1} s", args.out.display()))?;
     Ok(())
 }

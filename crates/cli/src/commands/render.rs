@@ -1,9 +1,9 @@
 //! `jaggies render`: render a scene with any sample pattern.
 
-use crate::commands::sample::parse_kind;
+use crate::args::{parse_kind, SeedArg};
 use crate::error::{input, Result};
 use crate::input::read_sample_set;
-use crate::output::write_atomically;
+use crate::output::{print_json, println, OutputFile};
 use crate::progress;
 use jaggies::discrepancy::angular;
 use jaggies::predicates::Point;
@@ -38,6 +38,8 @@ pub enum PatternSpec {
     File(PathBuf),
 }
 
+/// A pattern: a generator's name, `best`, `optimised`, or otherwise a file of samples (`file:` may
+/// prefix a path that is also a pattern's name).
 pub fn parse_pattern(s: &str) -> std::result::Result<PatternSpec, String> {
     match s {
         "best" => Ok(PatternSpec::Best),
@@ -48,27 +50,44 @@ pub fn parse_pattern(s: &str) -> std::result::Result<PatternSpec, String> {
             }
             match parse_kind(s) {
                 Ok(kind) => Ok(PatternSpec::Kind(kind)),
-                Err(_) if Path::new(s).exists() => Ok(PatternSpec::File(PathBuf::from(s))),
-                Err(e) => Err(format!("{e}; or best, optimised, or a file (file:PATH)")),
+                Err(_) if s.is_empty() => Err("a pattern: a generator, best, optimised or a file".into()),
+                Err(_) => Ok(PatternSpec::File(PathBuf::from(s))),
             }
         }
     }
 }
 
-/// A resolved pattern: the per-pixel samples and what to call and report them as.
+/// A resolved pattern: the per-pixel samples, what to call them, and the sets whose exact
+/// discrepancy describes them (one set, a pool, or 64 pixels' sets when re-randomised).
 pub struct Resolved {
     pub patterns: PixelPatterns,
     pub label: String,
-    /// Exact discrepancy of the set (mean over the pool, or over 64 pixels' sets when re-randomised).
-    pub discrepancy: f64,
+    sets: Vec<Vec<Point>>,
+}
+
+impl Resolved {
+    /// The mean exact discrepancy of the sets (computed when asked: for thousands of samples per
+    /// pixel it takes longer than the rays).
+    pub fn discrepancy(&self, progress: &dyn Fn(usize)) -> f64 {
+        self.sets
+            .iter()
+            .map(|set| {
+                let d = angular::discrepancy(&SampleSet::new(set.clone()).expect("generated sets are valid")).value;
+                progress(1);
+                d
+            })
+            .sum::<f64>()
+            / self.sets.len() as f64
+    }
+
+    /// How many sets [`Resolved::discrepancy`] evaluates.
+    pub fn sets_to_evaluate(&self) -> usize {
+        self.sets.len()
+    }
 }
 
 /// Sets in a pool.
 pub const POOL: usize = 16;
-
-fn exact(points: &[Point]) -> f64 {
-    angular::discrepancy(&SampleSet::new(points.to_vec()).expect("generated sets are valid")).value
-}
 
 /// The fixed set of a non-generator spec (best of K, optimised, a file) for seed `seed`.
 fn fixed_set(spec: &PatternSpec, spp: usize, seed: u64, candidates: usize) -> Result<Vec<Point>> {
@@ -90,17 +109,19 @@ fn fixed_set(spec: &PatternSpec, spp: usize, seed: u64, candidates: usize) -> Re
 /// Resolves a pattern and a per-pixel mode into samples. Best and optimised sets cost `candidates`
 /// exact evaluations each (a pool of them, `POOL` times that).
 pub fn resolve(spec: &PatternSpec, mode: PerPixel, spp: usize, seed: u64, candidates: usize) -> Result<Resolved> {
+    if matches!(spec, PatternSpec::Best | PatternSpec::Optimised) && candidates == 0 {
+        return Err(input("--candidates: best and optimised patterns need at least one exact evaluation"));
+    }
     let name = match spec {
         PatternSpec::Kind(k) => k.name().to_string(),
         PatternSpec::Best => format!("best of {candidates} jittered"),
         PatternSpec::Optimised => format!("optimised ({candidates} evaluations)"),
         PatternSpec::File(p) => p.display().to_string(),
     };
-    let (patterns, discrepancy, suffix) = match mode {
+    let (patterns, sets, suffix) = match mode {
         PerPixel::Same => {
             let set = fixed_set(spec, spp, seed, candidates)?;
-            let d = exact(&set);
-            (PixelPatterns::Same(set), d, "")
+            (PixelPatterns::Same(set.clone()), vec![set], "")
         }
         PerPixel::Pool => {
             if matches!(spec, PatternSpec::File(_)) {
@@ -108,29 +129,28 @@ pub fn resolve(spec: &PatternSpec, mode: PerPixel, spp: usize, seed: u64, candid
             }
             let sets: Vec<Vec<Point>> =
                 (0..POOL as u64).map(|k| fixed_set(spec, spp, seed.wrapping_add(k), candidates)).collect::<Result<_>>()?;
-            let d = sets.iter().map(|s| exact(s)).sum::<f64>() / POOL as f64;
-            (PixelPatterns::Pool { sets, seed }, d, ", pool per pixel")
+            (PixelPatterns::Pool { sets: sets.clone(), seed }, sets, ", pool per pixel")
         }
         PerPixel::Scramble => match spec {
             PatternSpec::Kind(kind) => {
                 let p = PixelPatterns::Regenerate { kind: *kind, n: spp, seed };
-                // The discrepancy varies per pixel: the mean over 64 pixels' sets.
-                let mut sample = Vec::new();
-                let mut total = 0.0;
-                for k in 0..64 {
-                    p.samples(k * 7 % 61, k * 13 % 59, &mut sample);
-                    total += exact(&sample);
-                }
-                (p, total / 64.0, ", re-randomised per pixel")
+                // The discrepancy varies per pixel: 64 pixels' sets describe it.
+                let sets = (0..64)
+                    .map(|k| {
+                        let mut sample = Vec::new();
+                        p.samples(k * 7 % 61, k * 13 % 59, &mut sample);
+                        sample
+                    })
+                    .collect();
+                (p, sets, ", re-randomised per pixel")
             }
             _ => {
                 let set = fixed_set(spec, spp, seed, candidates)?;
-                let d = exact(&set);
-                (PixelPatterns::Symmetries { set, seed }, d, ", a symmetry per pixel")
+                (PixelPatterns::Symmetries { set: set.clone(), seed }, vec![set], ", a symmetry per pixel")
             }
         },
     };
-    Ok(Resolved { patterns, label: format!("{name}{suffix}"), discrepancy })
+    Ok(Resolved { patterns, label: format!("{name}{suffix}"), sets })
 }
 
 /// The scene named (`halfplane`, `checkerboard`, `spheres`) or read from a TOML file.
@@ -148,7 +168,7 @@ pub fn load_scene(name: &str, width: usize, height: usize, edge: Option<Edge>) -
     }
 }
 
-fn parse_edge(s: &str) -> std::result::Result<Edge, String> {
+pub fn parse_edge(s: &str) -> std::result::Result<Edge, String> {
     let v: Vec<f64> = s.split(',').map(|t| t.trim().parse::<f64>()).collect::<std::result::Result<_, _>>().map_err(|_| format!("'{s}': expected a,b,c"))?;
     match v[..] {
         [a, b, c] if a.is_finite() && b.is_finite() && c.is_finite() && (a != 0.0 || b != 0.0) => Ok(Edge { a, b, c }),
@@ -171,37 +191,48 @@ pub struct Args {
     /// The image: .png (8-bit sRGB) or .exr (linear float).
     #[arg(long)]
     pub out: PathBuf,
-    #[arg(long, default_value_t = 320)]
-    pub width: usize,
-    #[arg(long, default_value_t = 240)]
-    pub height: usize,
-    /// Samples per pixel.
-    #[arg(long, default_value_t = 16)]
-    pub spp: usize,
+    #[command(flatten)]
+    pub size: ImageArgs,
+    /// Samples per pixel, 1 to 65536 (default: 16, or the number of points of a pattern file).
+    #[arg(long)]
+    pub spp: Option<usize>,
     /// A generator (grid, jittered, ...), best (best of --candidates jittered sets), optimised, or
-    /// a file of samples (file:PATH).
+    /// a file of samples (a path; file:PATH if the path is also a pattern's name).
     #[arg(long, value_parser = parse_pattern, default_value = "jittered")]
     pub pattern: PatternSpec,
     #[arg(long, value_enum, default_value_t = PerPixel::Same)]
     pub per_pixel: PerPixel,
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Exact evaluations for best and optimised patterns.
+    #[command(flatten)]
+    pub seed: SeedArg,
+    /// Exact evaluations for best and optimised patterns (at least 1).
     #[arg(long, default_value_t = 2048)]
     pub candidates: usize,
-    /// The half-plane scene's edge a,b,c: white where a·x + b·y ≤ c, in pixels.
-    #[arg(long, value_parser = parse_edge)]
+    /// The half-plane scene's edge a,b,c: white where a·x + b·y ≤ c, in pixels (halfplane only;
+    /// default: 10° from vertical through the centre).
+    #[arg(long, value_parser = parse_edge, allow_hyphen_values = true)]
     pub edge: Option<Edge>,
-    /// Enlarge the crop by this factor (nearest neighbour).
+    /// Enlarge the crop by this factor, 1 to 64 (nearest neighbour).
     #[arg(long, default_value_t = 1)]
     pub zoom: usize,
     /// Write only the rectangle x,y,w,h of the image (with --zoom).
     #[arg(long, value_parser = parse_crop)]
     pub crop: Option<[usize; 4]>,
-    /// Print a JSON object: rays, time, the pattern's discrepancy and, for flat scenes under an
+    /// Print a JSON object: rays, time, the pattern's exact discrepancy (computed only here: for
+    /// thousands of samples per pixel it takes longer than the rays) and, for flat scenes under an
     /// orthographic camera, the error against the analytic reference.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The image size, shared by render and demo.
+#[derive(clap::Args, Debug, Clone, Copy)]
+pub struct ImageArgs {
+    /// Image width in pixels, 1 to 16384.
+    #[arg(long, default_value_t = 320)]
+    pub width: usize,
+    /// Image height in pixels, 1 to 16384.
+    #[arg(long, default_value_t = 240)]
+    pub height: usize,
 }
 
 /// Encodes by the extension: PNG or EXR.
@@ -223,47 +254,64 @@ pub fn check_size(width: usize, height: usize, spp: usize) -> Result<()> {
     Ok(())
 }
 
+/// The samples per pixel: as given, or a pattern file's number of points, or 16.
+fn samples_per_pixel(args: &Args) -> Result<usize> {
+    match (args.spp, &args.pattern) {
+        (Some(spp), _) => Ok(spp),
+        (None, PatternSpec::File(path)) => Ok(read_sample_set(Some(path))?.len()),
+        (None, _) => Ok(16),
+    }
+}
+
 pub fn run(args: &Args) -> Result<()> {
-    check_size(args.width, args.height, args.spp)?;
+    let (width, height) = (args.size.width, args.size.height);
+    let spp = samples_per_pixel(args)?;
+    check_size(width, height, spp)?;
     if args.zoom == 0 || args.zoom > 64 {
         return Err(input("--zoom: 1 to 64"));
     }
-    // Check the output name before any work.
+    if args.edge.is_some() && args.scene != "halfplane" {
+        return Err(input(format!("--edge: only the halfplane scene has an edge ({} has none)", args.scene)));
+    }
+    if let Some([x, y, w, h]) = args.crop {
+        if x >= width || y >= height {
+            return Err(input(format!("--crop {x},{y},{w},{h}: starts outside the {width}x{height} image")));
+        }
+    }
+    // Check the output before any work.
     encode(&args.out, &Image::new(1, 1))?;
-    let scene = load_scene(&args.scene, args.width, args.height, args.edge)?;
-    let resolved = resolve(&args.pattern, args.per_pixel, args.spp, args.seed, args.candidates)?;
-    let settings = Settings { width: args.width, height: args.height, patterns: resolved.patterns };
-    let bar = progress::bar(args.height as u64, &format!("rendering {}", args.scene));
+    let out = OutputFile::prepare(&args.out)?;
+    let scene = load_scene(&args.scene, width, height, args.edge)?;
+    let resolved = resolve(&args.pattern, args.per_pixel, spp, args.seed.seed, args.candidates)?;
+    let settings = Settings { width, height, patterns: resolved.patterns.clone() };
+    let bar = progress::bar(height as u64, &format!("rendering {}", args.scene));
     let start = Instant::now();
     let image = render(&scene, &settings, &|rows| bar.inc(rows as u64));
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
-    let rays = (args.width * args.height * args.spp) as f64;
-    let out = match args.crop {
-        Some([x, y, w, h]) => {
-            if x >= args.width || y >= args.height {
-                return Err(input(format!("--crop {x},{y},{w},{h}: starts outside the {}x{} image", args.width, args.height)));
-            }
-            image.crop_zoom(x, y, w, h, args.zoom)
-        }
-        None if args.zoom > 1 => image.crop_zoom(0, 0, args.width, args.height, args.zoom),
+    let rays = (width * height * spp) as u64;
+    let cropped = match args.crop {
+        Some([x, y, w, h]) => image.crop_zoom(x, y, w, h, args.zoom),
+        None if args.zoom > 1 => image.crop_zoom(0, 0, width, height, args.zoom),
         None => image.clone(),
     };
-    write_atomically(&args.out, &encode(&args.out, &out)?)?;
-    let reference = analytic(&scene, args.width, args.height).map(|r| errors(&image, &r));
+    out.write(&encode(&args.out, &cropped)?)?;
+    let reference = analytic(&scene, width, height).map(|r| errors(&image, &r));
     if args.json {
-        let object = json!({
-            "scene": args.scene, "width": args.width, "height": args.height, "spp": args.spp,
-            "pattern": resolved.label, "discrepancy": resolved.discrepancy,
-            "rays": rays, "seconds": seconds, "rays_per_second": rays / seconds,
+        let bar = progress::bar(resolved.sets_to_evaluate() as u64, "the pattern's exact discrepancy");
+        let discrepancy = resolved.discrepancy(&|k| bar.inc(k as u64));
+        bar.finish_and_clear();
+        print_json(&json!({
+            "scene": args.scene, "width": width, "height": height, "spp": spp,
+            "pattern": resolved.label, "discrepancy": discrepancy,
+            "rays": rays, "seconds": seconds, "rays_per_second": rays as f64 / seconds,
             "analytic_error": reference.map(|e| json!({ "rmse": e.rmse, "max": e.max })),
-        });
-        println!("{}", serde_json::to_string_pretty(&object).expect("JSON"));
+        }))
     } else {
-        println!("{:.0} rays in {seconds:.3} s: {:.2} million rays per second", rays, rays / seconds / 1e6);
+        println(&format!("{rays} rays in {seconds:.3} s: {:.2} million rays per second", rays as f64 / seconds / 1e6))?;
         if let Some(e) = reference {
-            println!("against the analytic reference: RMSE {:.5}, max {:.5}", e.rmse, e.max);
+            println(&format!("against the analytic reference: RMSE {:.5}, max {:.5}", e.rmse, e.max))?;
         }
+        Ok(())
     }
-    Ok(())
 }

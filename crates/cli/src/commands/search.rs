@@ -1,13 +1,13 @@
 //! `jaggies search` (best of K by exact discrepancy) and `jaggies optimize`.
 
-use crate::commands::sample::{check_n, parse_kind};
+use crate::args::{check_n, kind_parser, SeedArg};
 use crate::error::{input, Result};
 use crate::input::read_sample_set;
-use crate::output::{points_json, witness_json, write_atomically};
+use crate::output::{points_json, print_json, println, witness_json, OutputFile};
 use crate::progress;
 use jaggies::sampling::{generate, Kind};
 use jaggies::search::{best_of, optimize, Found};
-use jaggies::text::{format_points, format_significant};
+use jaggies::text::format_points;
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -15,9 +15,9 @@ use std::time::Instant;
 /// The seed and the outputs, shared by search and optimize.
 #[derive(clap::Args, Debug)]
 pub struct RunArgs {
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// Write the resulting set to this file (atomically).
+    #[command(flatten)]
+    pub seed: SeedArg,
+    /// Write the resulting set to this file (atomically), with its exact discrepancy in a comment.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print a JSON object with the discrepancy, the points and the witness.
@@ -28,12 +28,12 @@ pub struct RunArgs {
 #[derive(clap::Args, Debug)]
 pub struct SearchArgs {
     /// The pattern to draw candidates from.
-    #[arg(long, value_parser = parse_kind)]
+    #[arg(long, value_parser = kind_parser())]
     pub kind: Kind,
     /// Number of points.
     #[arg(short, long)]
     pub n: usize,
-    /// Number of candidate sets; each is evaluated exactly.
+    /// Number of candidate sets (at least 1); each is evaluated exactly.
     #[arg(long)]
     pub candidates: usize,
     #[command(flatten)]
@@ -45,28 +45,30 @@ pub struct OptimizeArgs {
     /// Number of points (with --kind), or a check on --start.
     #[arg(short, long)]
     pub n: Option<usize>,
-    /// Start from this set.
+    /// Start from this set (any valid sample set: points of [0, 1]²).
     #[arg(long, conflicts_with = "kind")]
     pub start: Option<PathBuf>,
     /// Start from a set of this pattern (drawn with --seed).
-    #[arg(long, value_parser = parse_kind)]
+    #[arg(long, value_parser = kind_parser())]
     pub kind: Option<Kind>,
-    /// Exact evaluations to spend.
+    /// Exact evaluations to spend (at least 1).
     #[arg(long)]
     pub evaluations: usize,
     #[command(flatten)]
     pub run: RunArgs,
 }
 
-fn report(found: &Found, what: &str, extra: serde_json::Value, run: &RunArgs, seconds: f64) -> Result<()> {
-    if let Some(path) = &run.out {
-        let comment = format!("{what}: exact half-plane discrepancy {}", format_significant(found.discrepancy.value, 17));
-        write_atomically(path, format_points(&found.points, Some(&comment)).as_bytes())?;
+fn report(found: &Found, what: &str, extra: serde_json::Value, run: &RunArgs, out: Option<OutputFile>, seconds: f64) -> Result<()> {
+    let value = found.discrepancy.value.to_string();
+    if let Some(file) = out {
+        let comment = format!("{what}: exact half-plane discrepancy {value} = {}", found.discrepancy.exact());
+        file.write(format_points(&found.points, Some(&comment)).as_bytes())?;
     }
     if run.json {
         let mut object = json!({
             "n": found.points.len(),
             "discrepancy": found.discrepancy.value,
+            "exact": found.discrepancy.exact().to_string(),
             "evaluations": found.evaluations,
             "points": points_json(&found.points),
             "witness": witness_json(&found.discrepancy),
@@ -75,11 +77,10 @@ fn report(found: &Found, what: &str, extra: serde_json::Value, run: &RunArgs, se
         if let (Some(o), Some(e)) = (object.as_object_mut(), extra.as_object()) {
             o.extend(e.clone());
         }
-        println!("{}", serde_json::to_string_pretty(&object).expect("JSON of numbers"));
+        print_json(&object)
     } else {
-        println!("{}", format_significant(found.discrepancy.value, 17));
+        println(&value)
     }
-    Ok(())
 }
 
 pub fn run_search(args: &SearchArgs) -> Result<()> {
@@ -87,20 +88,22 @@ pub fn run_search(args: &SearchArgs) -> Result<()> {
     if args.candidates == 0 {
         return Err(input("--candidates: at least one candidate"));
     }
+    let out = args.run.out.as_deref().map(OutputFile::prepare).transpose()?;
     let start = Instant::now();
     let bar = progress::bar(args.candidates as u64, &format!("best of {} {} sets", args.candidates, args.kind));
-    let seed = args.run.seed;
+    let seed = args.run.seed.seed;
     let found = best_of(args.kind, args.n, args.candidates, seed, &|k| bar.inc(k as u64));
     bar.finish_and_clear();
     let what = format!("best of {} {} sets of {} points, seed {seed}", args.candidates, args.kind, args.n);
     let extra = json!({ "kind": args.kind.name(), "candidates": args.candidates, "seed": seed });
-    report(&found, &what, extra, &args.run, start.elapsed().as_secs_f64())
+    report(&found, &what, extra, &args.run, out, start.elapsed().as_secs_f64())
 }
 
 pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
     if args.evaluations == 0 {
         return Err(input("--evaluations: at least one evaluation"));
     }
+    let seed = args.run.seed.seed;
     let (start_points, origin) = match (&args.start, args.kind) {
         (Some(path), _) => {
             let set = read_sample_set(Some(path))?;
@@ -109,24 +112,21 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
                     return Err(input(format!("-n {n}, but {} holds {} points", path.display(), set.len())));
                 }
             }
-            if set.points().iter().any(|p| p.x >= 1.0 || p.y >= 1.0) {
-                return Err(input(format!("{}: the optimiser keeps points in [0, 1); move points off x = 1 and y = 1", path.display())));
-            }
             (set.into_points(), path.display().to_string())
         }
         (None, Some(kind)) => {
             let n = args.n.ok_or_else(|| input("-n is needed with --kind"))?;
             check_n(n)?;
-            (generate(kind, n, args.run.seed), format!("{kind}"))
+            (generate(kind, n, seed), format!("{kind}"))
         }
         (None, None) => return Err(input("give a start: --start FILE or --kind KIND")),
     };
+    let out = args.run.out.as_deref().map(OutputFile::prepare).transpose()?;
     let start = Instant::now();
     let bar = progress::bar(args.evaluations as u64, "optimising");
-    let seed = args.run.seed;
     let found = optimize(&start_points, args.evaluations, seed, &|k| bar.inc(k as u64));
     bar.finish_and_clear();
     let what = format!("optimised from {origin} with {} evaluations, seed {seed}", args.evaluations);
     let extra = json!({ "start": origin, "seed": seed });
-    report(&found, &what, extra, &args.run, start.elapsed().as_secs_f64())
+    report(&found, &what, extra, &args.run, out, start.elapsed().as_secs_f64())
 }

@@ -67,10 +67,10 @@ pub fn draw(p: &mut dyn Painter, title: &str, series: &[Series]) {
     p.frame(left, top, plot_w, plot_h, Rgb(60, 60, 60), 1.0);
     p.text((left + plot_w / 2.0, top + plot_h + 40.0), 14.0, Anchor::Middle, Rgb::BLACK, "n (points per pixel)");
     p.text((left, top - 12.0), 13.0, Anchor::Start, Rgb::BLACK, "half-plane discrepancy");
-    for (exponent, label) in [(-0.5, "n^(-1/2)"), (-0.75, "n^(-3/4)")] {
-        let (a, b) = (to(anchor.0, reference(exponent, anchor.0)), to(n1, reference(exponent, n1)));
+    let references = [(-0.5, "n^(-1/2)"), (-0.75, "n^(-3/4)")]
+        .map(|(exponent, label)| (to(anchor.0, reference(exponent, anchor.0)), to(n1, reference(exponent, n1)), label));
+    for (a, b, _) in references {
         p.line(a, b, Rgb::GREY, 1.5, true);
-        p.text((b.0 + 4.0, b.1 + 10.0), 12.0, Anchor::Start, Rgb::GREY, label);
     }
     for s in series {
         let pts: Vec<(f64, f64)> = s.points.iter().filter(|&&(_, v)| v > 0.0).map(|&(n, v)| to(n, v)).collect();
@@ -80,6 +80,13 @@ pub fn draw(p: &mut dyn Painter, title: &str, series: &[Series]) {
         for &q in &pts {
             p.disc(q, 3.5, s.colour);
         }
+    }
+    // The reference lines' labels, last: inside the frame just above each line's right end (beside
+    // it, the label crossed the frame), on white so that no data line runs through it.
+    for (_, b, label) in references {
+        let width = super::painter::text_width(label, 12.0);
+        p.rect(b.0 - 8.0 - width, b.1 - 18.0, width + 4.0, 16.0, Rgb::WHITE);
+        p.text((b.0 - 6.0, b.1 - 10.0), 12.0, Anchor::End, Rgb::GREY, label);
     }
     // Legend.
     let (lx, mut ly) = (left + plot_w + 70.0, top + 10.0);

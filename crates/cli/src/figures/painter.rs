@@ -22,6 +22,22 @@ pub trait Painter {
     fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, colour: Rgb, text: &str);
 }
 
+/// The width of `text` at `size`, as the drawings estimate it (the bitmap font's `8 × scale` per
+/// character, about `0.6 × size` in SVG sans-serif).
+pub fn text_width(text: &str, size: f64) -> f64 {
+    text.chars().count() as f64 * (size / 9.0).floor().max(1.0) * 8.0
+}
+
+/// `text` cut to fit `width` at `size`, with `...` when cut (the bitmap font has no ellipsis).
+pub fn fitted(text: &str, size: f64, width: f64) -> String {
+    if text_width(text, size) <= width {
+        return text.to_string();
+    }
+    let per_char = (size / 9.0).floor().max(1.0) * 8.0;
+    let keep = ((width / per_char) as usize).saturating_sub(3);
+    format!("{}...", text.chars().take(keep).collect::<String>())
+}
+
 pub fn css(c: Rgb) -> String {
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }

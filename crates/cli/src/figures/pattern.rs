@@ -1,6 +1,6 @@
 //! A pattern in the pixel with its worst half-plane shaded.
 
-use super::painter::{Anchor, Painter};
+use super::painter::{fitted, Anchor, Painter};
 use jaggies::construct::clip_pixel_left_of;
 use jaggies::discrepancy::{check, Discrepancy, Side};
 use jaggies::sampling::layout;
@@ -17,7 +17,9 @@ pub fn draw(p: &mut dyn Painter, points: &[Point], d: &Discrepancy, strata: bool
     let (x0, y0, size) = (60.0, 90.0, 520.0);
     let to = |q: Point| (x0 + q.x * size, y0 + (1.0 - q.y) * size);
     p.rect(0.0, 0.0, WIDTH, HEIGHT, Rgb::WHITE);
-    p.text((WIDTH / 2.0, 28.0), 20.0, Anchor::Middle, Rgb::BLACK, title);
+    // Long titles are cut to the figure's width, and the font steps down first.
+    let title_size = if super::painter::text_width(title, 20.0) > WIDTH - 20.0 { 14.0 } else { 20.0 };
+    p.text((WIDTH / 2.0, 28.0), title_size, Anchor::Middle, Rgb::BLACK, &fitted(title, title_size, WIDTH - 20.0));
     p.text(
         (WIDTH / 2.0, 58.0),
         16.0,
@@ -52,9 +54,12 @@ pub fn draw(p: &mut dyn Painter, points: &[Point], d: &Discrepancy, strata: bool
         p.line(to(u), to(v), colour, 2.0, true);
     }
     p.frame(x0, y0, size, size, Rgb(60, 60, 60), 1.5);
+    // Dots shrink as points multiply, gently (area ∝ 1/√n): 4.5 pixels for 16 points, 2.25 for
+    // 256, at least 1.
+    let radius = (4.5 * (16.0 / points.len() as f64).powf(0.25)).clamp(1.0, 4.5);
     for &q in points {
         let inside = check::contains(w, q);
-        p.disc(to(q), 4.5, if inside { Rgb::hex("#2b2b2b") } else { Rgb::hex("#3a6fb0") });
+        p.disc(to(q), radius, if inside { Rgb::hex("#2b2b2b") } else { Rgb::hex("#3a6fb0") });
     }
     let kind = if w.closed { "closed" } else { "open" };
     let first = format!("worst {} half-plane (shaded): {} of {} points, area {}", kind, w.count, d.n, format_significant(w.area, 5));
