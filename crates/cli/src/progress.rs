@@ -24,6 +24,15 @@ pub fn bar(total: u64, what: &str) -> Bar {
     Bar(bar)
 }
 
+/// A spinner for work of unknown length, ticking on its own; hidden unless standard error is a
+/// terminal.
+pub fn spinner(what: &str) -> Bar {
+    let bar = if std::io::stderr().is_terminal() { ProgressBar::new_spinner() } else { ProgressBar::hidden() };
+    bar.set_message(what.to_string());
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    Bar(bar)
+}
+
 /// A rate for people: `1,963`, `42.5`, `0.75` (the bar's own format showed `1,962.7195`).
 pub fn rate(per_second: f64) -> String {
     if !per_second.is_finite() {

@@ -25,7 +25,12 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<()> {
     check_n(args.n)?;
     let out = args.out.as_deref().map(OutputFile::prepare).transpose()?;
+    // Large patterns take seconds (a million poisson points: about 26 s): say so.
+    let spinner = (args.n >= 100_000).then(|| crate::progress::spinner(&format!("generating {} {} points", args.n, args.kind)));
     let points = generate(args.kind, args.n, args.seed.seed);
+    if let Some(s) = spinner {
+        s.finish_and_clear();
+    }
     let comment = format!("{} pattern, n = {}, seed = {}", args.kind, args.n, args.seed.seed);
     let text = format_points(&points, Some(&comment));
     match out {
