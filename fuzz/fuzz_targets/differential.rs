@@ -14,7 +14,11 @@ fn coordinate(mode: u8, bits: u64, previous: f64) -> f64 {
         // Any double of the pixel (most bit patterns are not: fold them in).
         0 => {
             let x = f64::from_bits(bits);
-            if x.is_finite() && (0.0..=1.0).contains(&x) { x } else { (bits >> 11) as f64 / (1u64 << 53) as f64 }
+            if x.is_finite() && (0.0..=1.0).contains(&x) {
+                x
+            } else {
+                (bits >> 11) as f64 / (1u64 << 53) as f64
+            }
         }
         // Subnormals.
         1 => f64::from_bits(bits & ((1 << 52) - 1)),

@@ -10,15 +10,12 @@ use std::path::Path;
 pub fn read_sample_set(path: Option<&Path>) -> Result<SampleSet> {
     let (name, text) = match path {
         Some(p) if p != Path::new("-") => {
-            let text = std::fs::read_to_string(p)
-                .map_err(|e| input(format!("{}: cannot read: {e}", p.display())))?;
+            let text = std::fs::read_to_string(p).map_err(|e| input(format!("{}: cannot read: {e}", p.display())))?;
             (p.display().to_string(), text)
         }
         _ => {
             let mut text = String::new();
-            std::io::stdin()
-                .read_to_string(&mut text)
-                .map_err(|e| input(format!("<stdin>: cannot read: {e}")))?;
+            std::io::stdin().read_to_string(&mut text).map_err(|e| input(format!("<stdin>: cannot read: {e}")))?;
             ("<stdin>".to_string(), text)
         }
     };

@@ -84,7 +84,7 @@ fn run(cli: Cli) -> error::Result<()> {
 
 fn main() {
     let cli = Cli::parse(); // usage errors exit with code 2
-    // A panic is a bug, never the user's fault: report it as an internal error (exit code 1).
+                            // A panic is a bug, never the user's fault: report it as an internal error (exit code 1).
     std::panic::set_hook(Box::new(|info| {
         eprintln!("jaggies: internal error: {info}");
     }));

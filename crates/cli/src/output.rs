@@ -137,7 +137,6 @@ impl OutputFile {
         Ok(OutputFile { shown, target: Target::Replace { path: resolved, temporary, existing }, written: false })
     }
 
-
     /// Writes `bytes` as the file's whole contents (see the design note); exit code 1 if the system
     /// fails us (a full disk).
     pub fn write(mut self, bytes: &[u8]) -> Result<()> {
@@ -189,7 +188,6 @@ impl Drop for OutputFile {
     }
 }
 
-
 /// A directory of outputs, written into a temporary directory beside it and moved into place at the
 /// end, so that an interrupted run leaves nothing behind. Each finished entry replaces the entry
 /// of the same name in the directory; other files there stay (so `--out docs` does not wipe docs).
@@ -225,7 +223,8 @@ impl OutputDirectory {
 
     /// Moves the finished entries into place.
     pub fn finish(mut self) -> Result<()> {
-        let fail = |e: std::io::Error| internal(format!("{}: cannot move the results into place: {e}", self.path.display()));
+        let fail =
+            |e: std::io::Error| internal(format!("{}: cannot move the results into place: {e}", self.path.display()));
         std::fs::create_dir_all(&self.path).map_err(fail)?;
         for entry in std::fs::read_dir(&self.temporary).map_err(fail)? {
             let entry = entry.map_err(fail)?;

@@ -140,7 +140,10 @@ fn arrangement_counts_and_levels_of_a_small_grid() {
     // Parallel dual lines (one column): no crossings.
     let o = jaggies(&["arrangement", "--json"], "0.5 0.1\n0.5 0.4\n0.5 0.9\n");
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
-    assert_eq!((v["lines"].as_u64(), v["vertices"].as_u64(), v["edges"].as_u64(), v["faces"].as_u64()), (Some(3), Some(0), Some(3), Some(4)));
+    assert_eq!(
+        (v["lines"].as_u64(), v["vertices"].as_u64(), v["edges"].as_u64(), v["faces"].as_u64()),
+        (Some(3), Some(0), Some(3), Some(4))
+    );
 }
 
 #[test]

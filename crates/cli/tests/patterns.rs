@@ -42,7 +42,22 @@ fn search_reports_the_exact_value_of_the_set_it_writes_whatever_the_threads() {
     let dir = temp_dir("search");
     let out = dir.join("best.txt");
     let run = |threads: &str| {
-        let o = jaggies(&["--threads", threads, "search", "--kind", "jittered", "-n", "16", "--candidates", "300", "--seed", "4", "--json", "--out", out.to_str().unwrap()]);
+        let o = jaggies(&[
+            "--threads",
+            threads,
+            "search",
+            "--kind",
+            "jittered",
+            "-n",
+            "16",
+            "--candidates",
+            "300",
+            "--seed",
+            "4",
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
         assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
         serde_json::from_str::<serde_json::Value>(&stdout(&o)).unwrap()
     };
@@ -63,13 +78,25 @@ fn search_reports_the_exact_value_of_the_set_it_writes_whatever_the_threads() {
 fn optimize_improves_on_its_start() {
     let dir = temp_dir("optimize");
     let start = dir.join("start.txt");
-    assert_eq!(jaggies(&["sample", "random", "-n", "10", "--seed", "2", "--out", start.to_str().unwrap()]).status.code(), Some(0));
+    assert_eq!(
+        jaggies(&["sample", "random", "-n", "10", "--seed", "2", "--out", start.to_str().unwrap()]).status.code(),
+        Some(0)
+    );
     let before: f64 = stdout(&jaggies(&["discrepancy", start.to_str().unwrap()])).trim().parse().unwrap();
     let out = dir.join("optimised.txt");
-    let o = jaggies(&["optimize", "--start", start.to_str().unwrap(), "--evaluations", "3000", "--out", out.to_str().unwrap()]);
+    let o = jaggies(&[
+        "optimize",
+        "--start",
+        start.to_str().unwrap(),
+        "--evaluations",
+        "3000",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     let after: f64 = stdout(&o).trim().parse().unwrap();
-    let rechecked: f64 = stdout(&jaggies(&["discrepancy", "--algorithm", "brute", out.to_str().unwrap()])).trim().parse().unwrap();
+    let rechecked: f64 =
+        stdout(&jaggies(&["discrepancy", "--algorithm", "brute", out.to_str().unwrap()])).trim().parse().unwrap();
     assert!((after - rechecked).abs() < 1e-12);
     assert!(after < before, "{after} should beat the random start {before}");
     assert_eq!(jaggies(&["optimize", "--evaluations", "10"]).status.code(), Some(2));
@@ -100,7 +127,19 @@ fn plot_writes_png_and_svg() {
 #[test]
 fn compare_writes_every_table_and_the_plot() {
     let dir = temp_dir("compare");
-    let o = jaggies(&["compare", "--out", dir.to_str().unwrap(), "--sizes", "4,9", "--seeds", "3", "--candidates", "20", "--search-seeds", "1"]);
+    let o = jaggies(&[
+        "compare",
+        "--out",
+        dir.to_str().unwrap(),
+        "--sizes",
+        "4,9",
+        "--seeds",
+        "3",
+        "--candidates",
+        "20",
+        "--search-seeds",
+        "1",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
     for f in ["patterns.md", "patterns.csv", "patterns.json", "patterns.png"] {
         assert!(dir.join(f).exists(), "{f}");
@@ -109,7 +148,8 @@ fn compare_writes_every_table_and_the_plot() {
     for kind in ["grid", "jittered", "cmj", "sobol", "poisson", "best of 20 jittered", "optimised from grid"] {
         assert!(md.contains(&format!("| {kind}")), "{kind} row");
     }
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("patterns.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("patterns.json")).unwrap()).unwrap();
     // The grid of 4 and 9 points: 1/(2√n), exactly as the shared note says.
     let rows = json["rows"].as_array().unwrap();
     let grid = |n: u64| rows.iter().find(|r| r["pattern"] == "grid" && r["n"] == n).unwrap()["mean"].as_f64().unwrap();

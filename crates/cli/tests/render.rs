@@ -20,7 +20,19 @@ fn stderr(o: &Output) -> String {
 fn render_writes_png_exr_and_zoomed_crops_and_reports_speed() {
     let dir = temp_dir("out");
     let png = dir.join("h.png");
-    let o = jaggies(&["render", "halfplane", "--out", png.to_str().unwrap(), "--width", "40", "--height", "30", "--spp", "4", "--json"]);
+    let o = jaggies(&[
+        "render",
+        "halfplane",
+        "--out",
+        png.to_str().unwrap(),
+        "--width",
+        "40",
+        "--height",
+        "30",
+        "--spp",
+        "4",
+        "--json",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(v["rays_per_second"].as_f64().unwrap() > 0.0);
@@ -29,13 +41,43 @@ fn render_writes_png_exr_and_zoomed_crops_and_reports_speed() {
     assert!(v["analytic_error"]["max"].as_f64().unwrap() <= v["discrepancy"].as_f64().unwrap() + 1e-6);
     assert_eq!(&std::fs::read(&png).unwrap()[..4], b"\x89PNG");
     let exr = dir.join("s.exr");
-    let o = jaggies(&["render", "spheres", "--out", exr.to_str().unwrap(), "--width", "24", "--height", "16", "--spp", "2", "--pattern", "best", "--candidates", "50"]);
+    let o = jaggies(&[
+        "render",
+        "spheres",
+        "--out",
+        exr.to_str().unwrap(),
+        "--width",
+        "24",
+        "--height",
+        "16",
+        "--spp",
+        "2",
+        "--pattern",
+        "best",
+        "--candidates",
+        "50",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(&std::fs::read(&exr).unwrap()[..4], &[0x76, 0x2f, 0x31, 0x01], "OpenEXR magic number");
     assert!(String::from_utf8_lossy(&o.stdout).contains("rays per second"));
     // A 10 × 8 crop enlarged 4 times: a 40 × 32 PNG (width and height in the IHDR chunk).
     let crop = dir.join("crop.png");
-    let o = jaggies(&["render", "checkerboard", "--out", crop.to_str().unwrap(), "--width", "40", "--height", "30", "--spp", "1", "--zoom", "4", "--crop", "5,5,10,8"]);
+    let o = jaggies(&[
+        "render",
+        "checkerboard",
+        "--out",
+        crop.to_str().unwrap(),
+        "--width",
+        "40",
+        "--height",
+        "30",
+        "--spp",
+        "1",
+        "--zoom",
+        "4",
+        "--crop",
+        "5,5,10,8",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let bytes = std::fs::read(&crop).unwrap();
     assert_eq!(u32::from_be_bytes(bytes[16..20].try_into().unwrap()), 40);
@@ -47,13 +89,42 @@ fn every_per_pixel_mode_and_a_pattern_file_render() {
     let dir = temp_dir("modes");
     let set = dir.join("set.txt");
     assert_eq!(jaggies(&["sample", "cmj", "-n", "9", "--out", set.to_str().unwrap()]).status.code(), Some(0));
-    for (pattern, mode) in [("jittered", "pool"), ("sobol", "scramble"), (set.to_str().unwrap(), "scramble"), (set.to_str().unwrap(), "same")] {
+    for (pattern, mode) in [
+        ("jittered", "pool"),
+        ("sobol", "scramble"),
+        (set.to_str().unwrap(), "scramble"),
+        (set.to_str().unwrap(), "same"),
+    ] {
         let out = dir.join("m.png");
-        let o = jaggies(&["render", "halfplane", "--out", out.to_str().unwrap(), "--width", "16", "--height", "16", "--spp", "9", "--pattern", pattern, "--per-pixel", mode]);
+        let o = jaggies(&[
+            "render",
+            "halfplane",
+            "--out",
+            out.to_str().unwrap(),
+            "--width",
+            "16",
+            "--height",
+            "16",
+            "--spp",
+            "9",
+            "--pattern",
+            pattern,
+            "--per-pixel",
+            mode,
+        ]);
         assert_eq!(o.status.code(), Some(0), "{pattern} {mode}: {}", stderr(&o));
     }
     // A file of the wrong size for --spp.
-    let o = jaggies(&["render", "halfplane", "--out", dir.join("x.png").to_str().unwrap(), "--spp", "4", "--pattern", set.to_str().unwrap()]);
+    let o = jaggies(&[
+        "render",
+        "halfplane",
+        "--out",
+        dir.join("x.png").to_str().unwrap(),
+        "--spp",
+        "4",
+        "--pattern",
+        set.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(2));
 }
 
@@ -81,17 +152,43 @@ fn bad_scenes_and_arguments_exit_2_naming_the_problem() {
     }
     assert_eq!(jaggies(&["render", "nowhere.toml", "--out", out.to_str().unwrap()]).status.code(), Some(2));
     assert_eq!(jaggies(&["render", "halfplane", "--out", dir.join("x.jpg").to_str().unwrap()]).status.code(), Some(2));
-    assert_eq!(jaggies(&["render", "halfplane", "--out", out.to_str().unwrap(), "--edge", "0,0,1"]).status.code(), Some(2));
-    assert_eq!(jaggies(&["render", "halfplane", "--out", out.to_str().unwrap(), "--crop", "1,2,3"]).status.code(), Some(2));
+    assert_eq!(
+        jaggies(&["render", "halfplane", "--out", out.to_str().unwrap(), "--edge", "0,0,1"]).status.code(),
+        Some(2)
+    );
+    assert_eq!(
+        jaggies(&["render", "halfplane", "--out", out.to_str().unwrap(), "--crop", "1,2,3"]).status.code(),
+        Some(2)
+    );
     assert_eq!(jaggies(&["render", "halfplane", "--out", out.to_str().unwrap(), "--spp", "0"]).status.code(), Some(2));
 }
 
 #[test]
 fn the_demo_writes_images_crops_a_comparison_and_a_report() {
     let dir = temp_dir("demo");
-    let o = jaggies(&["demo", "--out", dir.to_str().unwrap(), "--width", "48", "--height", "32", "--candidates", "64", "--reference-spp", "16"]);
+    let o = jaggies(&[
+        "demo",
+        "--out",
+        dir.to_str().unwrap(),
+        "--width",
+        "48",
+        "--height",
+        "32",
+        "--candidates",
+        "64",
+        "--reference-spp",
+        "16",
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    for f in ["report.md", "report.json", "comparison.png", "halfplane/grid.png", "halfplane/optimised-crop4x.png", "spheres/reference.png", "checkerboard/best.png"] {
+    for f in [
+        "report.md",
+        "report.json",
+        "comparison.png",
+        "halfplane/grid.png",
+        "halfplane/optimised-crop4x.png",
+        "spheres/reference.png",
+        "checkerboard/best.png",
+    ] {
         assert!(dir.join(f).exists(), "{f}");
     }
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap();

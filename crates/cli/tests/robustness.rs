@@ -13,7 +13,8 @@ fn bin() -> Command {
 }
 
 fn run(args: &[&str], stdin: &str) -> Output {
-    let mut child = bin().args(args).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut child =
+        bin().args(args).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
     child.wait_with_output().unwrap()
 }
@@ -30,7 +31,8 @@ fn temp_dir(name: &str) -> PathBuf {
 }
 
 fn entries(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().to_string()).collect();
+    let mut names: Vec<String> =
+        std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().to_string()).collect();
     names.sort();
     names
 }
@@ -40,7 +42,8 @@ const GRID_2: &str = "0.25 0.25\n0.25 0.75\n0.75 0.25\n0.75 0.75\n";
 #[test]
 fn a_closed_pipe_ends_quietly() {
     // `jaggies sample random -n 100000 | head -1` was reported as an internal panic.
-    let mut child = bin().args(["sample", "random", "-n", "100000"]).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let mut child =
+        bin().args(["sample", "random", "-n", "100000"]).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
     let mut first = String::new();
     BufReader::new(child.stdout.take().unwrap()).read_line(&mut first).unwrap();
     // The reader is dropped here, closing the pipe.
@@ -167,7 +170,10 @@ fn render_refuses_zero_candidates_for_searched_patterns() {
     let dir = temp_dir("render-candidates");
     for pattern in ["best", "optimised"] {
         let out = dir.join("x.png");
-        let o = run(&["render", "halfplane", "--out", out.to_str().unwrap(), "--pattern", pattern, "--candidates", "0"], "");
+        let o = run(
+            &["render", "halfplane", "--out", out.to_str().unwrap(), "--pattern", pattern, "--candidates", "0"],
+            "",
+        );
         assert_eq!(o.status.code(), Some(2), "{pattern}: {}", text(&o.stderr));
         assert!(text(&o.stderr).contains("--candidates"), "{}", text(&o.stderr));
         assert!(!out.exists());
@@ -182,7 +188,19 @@ fn a_pattern_file_needs_no_prefix_and_gives_the_samples_per_pixel() {
     let out = dir.join("x.png");
     let o = Command::new(env!("CARGO_BIN_EXE_jaggies"))
         .current_dir(&dir)
-        .args(["render", "halfplane", "--width", "16", "--height", "12", "--out", "x.png", "--pattern", "nine.txt", "--json"])
+        .args([
+            "render",
+            "halfplane",
+            "--width",
+            "16",
+            "--height",
+            "12",
+            "--out",
+            "x.png",
+            "--pattern",
+            "nine.txt",
+            "--json",
+        ])
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
@@ -199,12 +217,18 @@ fn a_pattern_file_needs_no_prefix_and_gives_the_samples_per_pixel() {
 fn negative_numbers_need_no_equals_sign() {
     let dir = temp_dir("negative");
     let out = dir.join("x.png");
-    let o = run(&["render", "halfplane", "--width", "8", "--height", "8", "--out", out.to_str().unwrap(), "--edge", "-1,0,-4"], "");
+    let o = run(
+        &["render", "halfplane", "--width", "8", "--height", "8", "--out", out.to_str().unwrap(), "--edge", "-1,0,-4"],
+        "",
+    );
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     let a = run(&["sample", "random", "-n", "3", "--seed", "-1"], "");
     let b = run(&["sample", "random", "-n", "3", "--seed", "18446744073709551615"], "");
     assert_eq!(a.status.code(), Some(0), "{}", text(&a.stderr));
-    assert_eq!(text(&a.stdout).lines().skip(1).collect::<Vec<_>>(), text(&b.stdout).lines().skip(1).collect::<Vec<_>>());
+    assert_eq!(
+        text(&a.stdout).lines().skip(1).collect::<Vec<_>>(),
+        text(&b.stdout).lines().skip(1).collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -256,7 +280,22 @@ fn the_search_header_is_what_discrepancy_reads_back_from_the_file() {
     for seed in 0..24 {
         let file = dir.join(format!("best-{seed}.txt"));
         let n = ["9", "16", "25", "40"][seed % 4];
-        let o = run(&["search", "--kind", "jittered", "-n", n, "--candidates", "50", "--seed", &seed.to_string(), "--out", file.to_str().unwrap()], "");
+        let o = run(
+            &[
+                "search",
+                "--kind",
+                "jittered",
+                "-n",
+                n,
+                "--candidates",
+                "50",
+                "--seed",
+                &seed.to_string(),
+                "--out",
+                file.to_str().unwrap(),
+            ],
+            "",
+        );
         assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
         let printed = text(&o.stdout).trim().to_string();
         let header = std::fs::read_to_string(&file).unwrap();

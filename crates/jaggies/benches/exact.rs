@@ -17,7 +17,8 @@ fn bench(c: &mut Criterion) {
     });
     let tiny: Vec<_> = (0..64)
         .map(|s| {
-            let points: Vec<Point> = generate(Kind::Jittered, 16, s).into_iter().map(|p| Point::new(p.x * 1e-310, p.y)).collect();
+            let points: Vec<Point> =
+                generate(Kind::Jittered, 16, s).into_iter().map(|p| Point::new(p.x * 1e-310, p.y)).collect();
             evaluator.evaluate(&SampleSet::new(points).unwrap())
         })
         .collect();

@@ -42,8 +42,11 @@ fn scaled_direction(a: Point, b: Point) -> (f64, f64) {
     let larger = dx.abs().max(dy.abs());
     debug_assert!(larger > 0.0, "a line needs two distinct points");
     // Subnormal: scale up by 2^600 first (exact), so that the exponent below is that of a normal.
-    let (dx, dy, larger) =
-        if larger < f64::MIN_POSITIVE { (dx * TWO_TO_600, dy * TWO_TO_600, larger * TWO_TO_600) } else { (dx, dy, larger) };
+    let (dx, dy, larger) = if larger < f64::MIN_POSITIVE {
+        (dx * TWO_TO_600, dy * TWO_TO_600, larger * TWO_TO_600)
+    } else {
+        (dx, dy, larger)
+    };
     let exponent = ((larger.to_bits() >> 52) & 0x7ff) as i64 - 1023;
     let scale = f64::from_bits(((1023 - exponent) as u64) << 52);
     (dx * scale, dy * scale)
@@ -92,10 +95,7 @@ pub fn clip_pixel_left_of(a: Point, b: Point) -> (usize, [Point; 6]) {
             polygon[len] = PIXEL_CORNERS[i];
             len += 1;
         }
-        let crosses = matches!(
-            (side[i], side[j]),
-            (Sign::Positive, Sign::Negative) | (Sign::Negative, Sign::Positive)
-        );
+        let crosses = matches!((side[i], side[j]), (Sign::Positive, Sign::Negative) | (Sign::Negative, Sign::Positive));
         if crosses {
             let d = *direction.get_or_insert_with(|| scaled_direction(a, b));
             polygon[len] = edge_crossing(a, d, i);

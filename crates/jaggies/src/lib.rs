@@ -9,10 +9,10 @@
 pub mod arrangement;
 pub mod construct;
 pub mod discrepancy;
-pub mod exact;
-pub mod memory;
 pub mod dual;
 pub mod error;
+pub mod exact;
+pub mod memory;
 pub mod predicates;
 pub mod progress;
 pub mod sample_set;

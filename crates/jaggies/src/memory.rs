@@ -85,10 +85,15 @@ fn read_number(path: &str) -> Option<u64> {
 
 fn cgroup_free() -> Option<u64> {
     // v2: "max" when unlimited (not a number, so None).
-    if let (Some(max), Some(current)) = (read_number("/sys/fs/cgroup/memory.max"), read_number("/sys/fs/cgroup/memory.current")) {
+    if let (Some(max), Some(current)) =
+        (read_number("/sys/fs/cgroup/memory.max"), read_number("/sys/fs/cgroup/memory.current"))
+    {
         return Some(max.saturating_sub(current));
     }
-    let (limit, usage) = (read_number("/sys/fs/cgroup/memory/memory.limit_in_bytes")?, read_number("/sys/fs/cgroup/memory/memory.usage_in_bytes")?);
+    let (limit, usage) = (
+        read_number("/sys/fs/cgroup/memory/memory.limit_in_bytes")?,
+        read_number("/sys/fs/cgroup/memory/memory.usage_in_bytes")?,
+    );
     // v1 reports "unlimited" as a huge number.
     (limit < 1 << 60).then(|| limit.saturating_sub(usage))
 }

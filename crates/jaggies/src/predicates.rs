@@ -225,11 +225,8 @@ impl ExactSum {
         let bit = shift % 64;
         let lo = m as u64;
         let hi = (m >> 64) as u64;
-        let words = if bit == 0 {
-            [lo, hi, 0]
-        } else {
-            [lo << bit, (lo >> (64 - bit)) | (hi << bit), hi >> (64 - bit)]
-        };
+        let words =
+            if bit == 0 { [lo, hi, 0] } else { [lo << bit, (lo >> (64 - bit)) | (hi << bit), hi >> (64 - bit)] };
         let mut carry = false;
         for i in index..self.used {
             let w = if i - index < 3 { words[i - index] } else { 0 };
@@ -340,8 +337,10 @@ pub fn cmp_pencil_direction(centre: Point, q1: Point, half1: Sign, q2: Point, ha
 #[inline]
 pub fn pencil_key(centre: Point, q: Point, half: Sign) -> u32 {
     debug_assert!(
-        (0.0..=1.0).contains(&centre.x) && (0.0..=1.0).contains(&centre.y)
-            && (0.0..=1.0).contains(&q.x) && (0.0..=1.0).contains(&q.y),
+        (0.0..=1.0).contains(&centre.x)
+            && (0.0..=1.0).contains(&centre.y)
+            && (0.0..=1.0).contains(&q.x)
+            && (0.0..=1.0).contains(&q.y),
         "pencil_key needs points of the pixel"
     );
     // Folding negates (exactly) when q is before the centre: a multiplication rather than a branch,
@@ -521,6 +520,9 @@ mod tests {
     #[test]
     fn affine_sign_on_the_line() {
         assert_eq!(affine_sign(1.0, 1.0, 1.0, 0.5, 0.5), Sign::Zero);
-        assert_eq!(affine_sign(0.1, 0.2, 0.3, 1.0, 1.0), sign_of_sum_of_products(&[(0.1, 1.0, false), (0.2, 1.0, false), (0.3, 1.0, true)]));
+        assert_eq!(
+            affine_sign(0.1, 0.2, 0.3, 1.0, 1.0),
+            sign_of_sum_of_products(&[(0.1, 1.0, false), (0.2, 1.0, false), (0.3, 1.0, true)])
+        );
     }
 }

@@ -68,7 +68,8 @@ pub const CHAINS: usize = 4;
 pub fn optimize(start: &[Point], evaluations: usize, seed: u64, progress: &(dyn Fn(usize) + Sync)) -> Found {
     assert!(!start.is_empty());
     let chains = CHAINS.min(evaluations.max(1));
-    let budgets: Vec<usize> = (0..chains).map(|c| evaluations / chains + usize::from(c < evaluations % chains)).collect();
+    let budgets: Vec<usize> =
+        (0..chains).map(|c| evaluations / chains + usize::from(c < evaluations % chains)).collect();
     let results: Vec<Found> = (0..chains)
         .into_par_iter()
         .map(|c| anneal(start, budgets[c], hash(seed, &[0x0a11ea1, c as u64]), progress))
@@ -88,8 +89,7 @@ pub fn optimize(start: &[Point], evaluations: usize, seed: u64, progress: &(dyn 
 fn witness_moves(points: &[Point], d: &Discrepancy) -> (Vec<usize>, Option<(f64, f64)>) {
     let w = &d.witness;
     let (a, b) = (w.through[0], w.through[1]);
-    let on_line: Vec<usize> =
-        (0..points.len()).filter(|&i| orient2d(a, b, points[i]) == Sign::Zero).collect();
+    let on_line: Vec<usize> = (0..points.len()).filter(|&i| orient2d(a, b, points[i]) == Sign::Zero).collect();
     // Left normal of a → b (a construction, only used to move points). `hypot` neither underflows
     // nor overflows: points 1e-160 apart have a length of 1e-160, not 0.
     let (dx, dy) = (b.x - a.x, b.y - a.y);
@@ -154,7 +154,10 @@ fn anneal(start: &[Point], budget: usize, seed: u64, progress: &(dyn Fn(usize) +
         } else {
             let i = rng.below(n as u64) as usize;
             let p = candidate[i];
-            candidate[i] = Point::new(reflect(p.x + step * (2.0 * rng.unit() - 1.0)), reflect(p.y + step * (2.0 * rng.unit() - 1.0)));
+            candidate[i] = Point::new(
+                reflect(p.x + step * (2.0 * rng.unit() - 1.0)),
+                reflect(p.y + step * (2.0 * rng.unit() - 1.0)),
+            );
         }
         let d = evaluator.evaluate_points(&candidate);
         spent += 1;
@@ -196,7 +199,9 @@ mod tests {
         assert_eq!(a, b);
         // Against an independent evaluation of every candidate by the brute-force oracle.
         let values: Vec<f64> = (0..40)
-            .map(|k| brute::discrepancy(&SampleSet::new(generate(Kind::Jittered, 9, candidate_seed(5, k))).unwrap()).value)
+            .map(|k| {
+                brute::discrepancy(&SampleSet::new(generate(Kind::Jittered, 9, candidate_seed(5, k))).unwrap()).value
+            })
             .collect();
         let min = values.iter().cloned().fold(f64::INFINITY, f64::min);
         assert_eq!(a.discrepancy.value, min);

@@ -109,10 +109,9 @@ pub fn parse_points(text: &str) -> Result<SampleSet, ParseError> {
                 SampleSetError::NotFinite { .. } => {
                     error(line_number, format!("{axis}: '{}' is not a finite number", quoted(field)))
                 }
-                SampleSetError::OutOfPixel { .. } => error(
-                    line_number,
-                    format!("{axis} = {} is outside the pixel [0, 1]", quoted(field)),
-                ),
+                SampleSetError::OutOfPixel { .. } => {
+                    error(line_number, format!("{axis} = {} is outside the pixel [0, 1]", quoted(field)))
+                }
                 SampleSetError::Empty => unreachable!("a coordinate check never reports an empty set"),
             })?;
         }

@@ -100,7 +100,10 @@ fn degenerate_counts_match_an_exact_count() {
             .collect(),
     ));
     cases.push(("duplicates".into(), [grid(3), grid(3), vec![Point::new(0.5, 0.5); 4]].concat()));
-    cases.push(("equal x columns".into(), (0..12).map(|i| Point::new((i % 3) as f64 / 2.0, (i * 7 % 12) as f64 / 11.0)).collect()));
+    cases.push((
+        "equal x columns".into(),
+        (0..12).map(|i| Point::new((i % 3) as f64 / 2.0, (i * 7 % 12) as f64 / 11.0)).collect(),
+    ));
     let mut rng = Rng::new(0xa11a_0002);
     for family in FAMILIES {
         for case in 0..30 {
@@ -153,13 +156,8 @@ fn zone_walks_stay_within_a_constant_times_the_lines_so_far() {
     inputs.push(("collinear 300".into(), collinear));
     for (name, points) in &inputs {
         let a = Arrangement::from_distinct(&Distinct::new(points));
-        let worst = a
-            .zone_visits()
-            .iter()
-            .enumerate()
-            .skip(1)
-            .map(|(i, &visits)| visits as f64 / i as f64)
-            .fold(0.0, f64::max);
+        let worst =
+            a.zone_visits().iter().enumerate().skip(1).map(|(i, &visits)| visits as f64 / i as f64).fold(0.0, f64::max);
         println!("{name}: at most {worst:.2} visited half-edges per line already inserted");
         assert!(worst <= 12.0, "{name}: a zone walk visited {worst:.2} × i half-edges");
     }

@@ -42,11 +42,8 @@ fn line(rng: &mut Rng, kind: u64) -> (Point, Point) {
             // Nearly coincident points, at every scale: a small lattice at a tiny scale near the
             // origin, or a few ulps apart near the centre.
             _ => {
-                let (origin, step) = if rng.chance(0.5) {
-                    (0.0, TINY_SCALES[rng.below(4) as usize])
-                } else {
-                    (0.5, f64::EPSILON / 2.0)
-                };
+                let (origin, step) =
+                    if rng.chance(0.5) { (0.0, TINY_SCALES[rng.below(4) as usize]) } else { (0.5, f64::EPSILON / 2.0) };
                 let at = |rng: &mut Rng| origin + step * (1 + rng.below(8)) as f64;
                 let c = Point::new(at(rng), at(rng));
                 let q = Point::new(at(rng), at(rng));
@@ -122,8 +119,18 @@ fn the_sweeps_chord_and_the_vector_formula_are_within_their_bounds() {
         let (a, b) = line(&mut rng, case % 5);
         // Through an interior point, directed towards the later point as the algorithms do.
         let interior = |p: Point| p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0;
-        let (c, other) = if interior(a) { (a, b) } else if interior(b) { (b, a) } else { continue };
-        let u = if (c.x, c.y) < (other.x, other.y) { (other.x - c.x, other.y - c.y) } else { (c.x - other.x, c.y - other.y) };
+        let (c, other) = if interior(a) {
+            (a, b)
+        } else if interior(b) {
+            (b, a)
+        } else {
+            continue;
+        };
+        let u = if (c.x, c.y) < (other.x, other.y) {
+            (other.x - c.x, other.y - c.y)
+        } else {
+            (c.x - other.x, c.y - other.y)
+        };
         let (from, to) = if (c.x, c.y) < (other.x, other.y) { (c, other) } else { (other, c) };
         // Both formulas take regular directions only (the others go to the clipping).
         if !jaggies::construct::direction_is_regular(u.0, u.1) {

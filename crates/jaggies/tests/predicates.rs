@@ -128,7 +128,8 @@ fn exact_pencil_order(centre: Point, q1: Point, q2: Point) -> Ordering {
         let (cx, cy) = qp(centre);
         let (x, y) = qp(q);
         let (dx, dy) = (&x - &cx, &y - &cy);
-        let positive = dx > num_traits::Zero::zero() || (dx == num_traits::Zero::zero() && dy > num_traits::Zero::zero());
+        let positive =
+            dx > num_traits::Zero::zero() || (dx == num_traits::Zero::zero() && dy > num_traits::Zero::zero());
         if positive {
             (dx, dy)
         } else {

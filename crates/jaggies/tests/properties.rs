@@ -71,7 +71,11 @@ fn every_path_agrees_with_exact_rational_evaluation_on_small_sets() {
         let points = generate(&mut rng, family, n);
         let oracle = exact_witness(&points);
         for (name, d) in every_path(&points, &mut evaluator) {
-            assert_matches_oracle(&oracle, &d, &format!("case {case} ({family:?}) by {name}\n{}", format_points(&points, None)));
+            assert_matches_oracle(
+                &oracle,
+                &d,
+                &format!("case {case} ({family:?}) by {name}\n{}", format_points(&points, None)),
+            );
         }
     }
 }
@@ -87,7 +91,11 @@ fn tiny_coordinates_on_every_path_against_the_rational_oracle() {
         let points = generate(&mut rng, Family::Tiny, n);
         let oracle = exact_witness(&points);
         for (name, d) in every_path(&points, &mut evaluator) {
-            assert_matches_oracle(&oracle, &d, &format!("tiny case {case} by {name}\n{}", format_points(&points, None)));
+            assert_matches_oracle(
+                &oracle,
+                &d,
+                &format!("tiny case {case} by {name}\n{}", format_points(&points, None)),
+            );
         }
     }
 }

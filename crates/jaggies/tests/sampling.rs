@@ -120,7 +120,16 @@ fn classic_sequences_start_with_their_textbook_values() {
         assert!(close(*p, i as f64 / 8.0, expected[i]), "{p:?}");
     }
     // Sobol' (Joe and Kuo's first points, Gray-code order).
-    let expected = [(0.0, 0.0), (0.5, 0.5), (0.75, 0.25), (0.25, 0.75), (0.375, 0.375), (0.875, 0.875), (0.625, 0.125), (0.125, 0.625)];
+    let expected = [
+        (0.0, 0.0),
+        (0.5, 0.5),
+        (0.75, 0.25),
+        (0.25, 0.75),
+        (0.375, 0.375),
+        (0.875, 0.875),
+        (0.625, 0.125),
+        (0.125, 0.625),
+    ];
     for (p, (x, y)) in generate(Kind::SobolUnscrambled, 8, 0).iter().zip(expected) {
         assert!(close(*p, x, y), "{p:?} vs ({x}, {y})");
     }

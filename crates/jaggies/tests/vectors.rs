@@ -16,16 +16,33 @@ fn public_vectors_every_path_exactly() {
     let mut evaluator = Evaluator::new();
     for v in &vectors {
         let set = set(&v.points);
-        assert_eq!(rounded(&v.exact).to_bits(), v.discrepancy.to_bits(), "{}: the file's double is not its rational's", v.name);
+        assert_eq!(
+            rounded(&v.exact).to_bits(),
+            v.discrepancy.to_bits(),
+            "{}: the file's double is not its rational's",
+            v.name
+        );
         let mut results: Vec<(String, jaggies::Discrepancy)> = Algorithm::ALL
             .into_iter()
             .map(|a| (a.name().to_string(), discrepancy(&set, a).expect("within the memory limit")))
             .collect();
         results.push(("evaluator".into(), evaluator.evaluate(&set)));
         for (name, d) in &results {
-            assert_eq!(d.value.to_bits(), v.discrepancy.to_bits(), "{} by {name}: {} instead of {}", v.name, d.value, v.discrepancy);
+            assert_eq!(
+                d.value.to_bits(),
+                v.discrepancy.to_bits(),
+                "{} by {name}: {} instead of {}",
+                v.name,
+                d.value,
+                v.discrepancy
+            );
             assert_eq!(exact_of(d), v.exact, "{} by {name}", v.name);
-            assert_eq!(d.exact().to_string(), format!("{}/{}", v.exact.numer(), v.exact.denom()), "{} by {name}", v.name);
+            assert_eq!(
+                d.exact().to_string(),
+                format!("{}/{}", v.exact.numer(), v.exact.denom()),
+                "{} by {name}",
+                v.name
+            );
             assert_eq!(d, &results[0].1, "{} by {name}: not the same result as {}", v.name, results[0].0);
             assert_witness_attains(&set, d, &format!("{} by {name}", v.name));
         }

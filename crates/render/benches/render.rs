@@ -13,7 +13,9 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("render");
     group.sample_size(10);
     group.throughput(Throughput::Elements((width * height * spp) as u64));
-    for (name, scene) in [("halfplane", Scene::halfplane(Edge::default_for(width, height))), ("spheres", Scene::spheres())] {
+    for (name, scene) in
+        [("halfplane", Scene::halfplane(Edge::default_for(width, height))), ("spheres", Scene::spheres())]
+    {
         group.bench_with_input(BenchmarkId::new("one-thread", name), &scene, |b, scene| {
             one_thread.install(|| b.iter(|| render(scene, &settings, &|_| {})))
         });

@@ -50,12 +50,8 @@ impl Image {
             let p = self.get(position.x(), position.y());
             (p[0], p[1], p[2])
         });
-        let layer = Layer::new(
-            (self.width, self.height),
-            LayerAttributes::named("jaggies"),
-            Encoding::UNCOMPRESSED,
-            pixels,
-        );
+        let layer =
+            Layer::new((self.width, self.height), LayerAttributes::named("jaggies"), Encoding::UNCOMPRESSED, pixels);
         let mut bytes = std::io::Cursor::new(Vec::new());
         exr::prelude::Image::from_layer(layer).write().to_buffered(&mut bytes).expect("writing to memory");
         bytes.into_inner()

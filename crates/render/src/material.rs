@@ -8,9 +8,20 @@ use jaggies::predicates::{affine_sign, Sign};
 pub enum Texture {
     Solid(Vec3),
     /// Squares of side `size` in the world `x`/`z` (a floor) or `x`/`y` coordinates, alternating.
-    Checker { a: Vec3, b: Vec3, size: f64, axes: CheckerAxes },
+    Checker {
+        a: Vec3,
+        b: Vec3,
+        size: f64,
+        axes: CheckerAxes,
+    },
     /// `inside` where `a·x + b·y ≤ c` (world `x`, `y`), `outside` elsewhere; decided exactly.
-    HalfPlane { a: f64, b: f64, c: f64, inside: Vec3, outside: Vec3 },
+    HalfPlane {
+        a: f64,
+        b: f64,
+        c: f64,
+        inside: Vec3,
+        outside: Vec3,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -51,7 +51,9 @@ impl PixelPatterns {
             PixelPatterns::Pool { sets, seed } => {
                 out.extend_from_slice(&sets[(hash(*seed, &[i as u64, j as u64]) % sets.len() as u64) as usize])
             }
-            PixelPatterns::Regenerate { kind, n, seed } => out.extend(generate(*kind, *n, hash(*seed, &[i as u64, j as u64]))),
+            PixelPatterns::Regenerate { kind, n, seed } => {
+                out.extend(generate(*kind, *n, hash(*seed, &[i as u64, j as u64])))
+            }
             PixelPatterns::Symmetries { set, seed } => {
                 let s = hash(*seed, &[i as u64, j as u64]) % 8;
                 out.extend(set.iter().map(|&p| symmetry(s, p)));

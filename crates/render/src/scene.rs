@@ -276,7 +276,6 @@ fn invalid(field: impl Into<String>, message: impl Into<String>) -> SceneError {
     SceneError::Invalid { field: field.into(), message: message.into() }
 }
 
-
 fn finite(v: Vec3) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.z.is_finite()
 }
@@ -294,7 +293,6 @@ fn colour(v: Vec3, field: String) -> Result<Vec3, SceneError> {
     }
     Ok(v)
 }
-
 
 fn finite_point(v: Vec3, field: String) -> Result<Vec3, SceneError> {
     if !finite(v) {
@@ -338,9 +336,10 @@ impl SceneFile {
         for (k, l) in self.lights.into_iter().enumerate() {
             let f = |name: &str| format!("lights[{k}].{name}");
             lights.push(match l {
-                LightFile::Point { position, intensity } => {
-                    Light::Point { position: finite_point(position, f("position"))?, intensity: colour(intensity, f("intensity"))? }
-                }
+                LightFile::Point { position, intensity } => Light::Point {
+                    position: finite_point(position, f("position"))?,
+                    intensity: colour(intensity, f("intensity"))?,
+                },
                 LightFile::Directional { direction, intensity } => Light::Directional {
                     direction: nonzero(direction, f("direction"))?.normalized(),
                     intensity: colour(intensity, f("intensity"))?,
@@ -360,7 +359,12 @@ impl SceneFile {
                         None | Some(CheckerAxesFile::Xz) => CheckerAxes::XZ,
                         Some(CheckerAxesFile::Xy) => CheckerAxes::XY,
                     };
-                    Texture::Checker { a: colour(ch.a, f("checker.a"))?, b: colour(ch.b, f("checker.b"))?, size: ch.size, axes }
+                    Texture::Checker {
+                        a: colour(ch.a, f("checker.a"))?,
+                        b: colour(ch.b, f("checker.b"))?,
+                        size: ch.size,
+                        axes,
+                    }
                 }
                 (None, None, Some(h)) => {
                     if !(h.a.is_finite() && h.b.is_finite() && h.c.is_finite()) || (h.a == 0.0 && h.b == 0.0) {
@@ -388,9 +392,10 @@ impl SceneFile {
                     }
                     Shape::Sphere { center: finite_point(center, f("center"))?, radius }
                 }
-                ShapeFile::Plane { point, normal } => {
-                    Shape::Plane { point: finite_point(point, f("point"))?, normal: nonzero(normal, f("normal"))?.normalized() }
-                }
+                ShapeFile::Plane { point, normal } => Shape::Plane {
+                    point: finite_point(point, f("point"))?,
+                    normal: nonzero(normal, f("normal"))?.normalized(),
+                },
                 ShapeFile::Triangle { a, b, c } => {
                     let (a, b, c) = (finite_point(a, f("a"))?, finite_point(b, f("b"))?, finite_point(c, f("c"))?);
                     if (b - a).cross(c - a).length() == 0.0 {

@@ -19,12 +19,25 @@ pub struct Hit {
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
-    Sphere { center: Vec3, radius: f64 },
+    Sphere {
+        center: Vec3,
+        radius: f64,
+    },
     /// The plane through `point` with normal `normal` (unit).
-    Plane { point: Vec3, normal: Vec3 },
-    Triangle { a: Vec3, b: Vec3, c: Vec3 },
+    Plane {
+        point: Vec3,
+        normal: Vec3,
+    },
+    Triangle {
+        a: Vec3,
+        b: Vec3,
+        c: Vec3,
+    },
     /// A planar simple polygon (vertices in order, at least three, in one plane).
-    Polygon { vertices: Vec<Vec3>, normal: Vec3 },
+    Polygon {
+        vertices: Vec<Vec3>,
+        normal: Vec3,
+    },
 }
 
 fn facing(normal: Vec3, ray: &Ray) -> Vec3 {
@@ -92,7 +105,11 @@ impl Shape {
                     return None;
                 }
                 let t = e2.dot(q) * inv;
-                (t > t_min && t < t_max).then(|| Hit { t, point: ray.at(t), normal: facing(e1.cross(e2).normalized(), ray) })
+                (t > t_min && t < t_max).then(|| Hit {
+                    t,
+                    point: ray.at(t),
+                    normal: facing(e1.cross(e2).normalized(), ray),
+                })
             }
             Shape::Polygon { vertices, normal } => {
                 let plane = Shape::Plane { point: vertices[0], normal: *normal };

@@ -90,7 +90,8 @@ fn coverage_adds_up_to_the_exact_area_over_all_pixels() {
             }
             (twice / 2.0f64).abs()
         };
-        let total: f64 = (0..20).flat_map(|j| (0..20).map(move |i| (i, j))).map(|(i, j)| polygon_coverage(&shape, i, j)).sum();
+        let total: f64 =
+            (0..20).flat_map(|j| (0..20).map(move |i| (i, j))).map(|(i, j)| polygon_coverage(&shape, i, j)).sum();
         assert!((total - exact).abs() < 1e-11, "case {case}: {total} vs {exact}");
     }
 }
@@ -104,7 +105,9 @@ fn every_pixel_error_is_at_most_the_patterns_discrepancy() {
     let (width, height) = (64, 48);
     let mut rng = Rng::new(5);
     let mut checked = 0;
-    for (case, kind) in [Kind::Grid, Kind::Random, Kind::Jittered, Kind::Sobol, Kind::Cmj, Kind::Poisson].into_iter().enumerate() {
+    for (case, kind) in
+        [Kind::Grid, Kind::Random, Kind::Jittered, Kind::Sobol, Kind::Cmj, Kind::Poisson].into_iter().enumerate()
+    {
         for n in [4, 9, 16, 25] {
             let pattern = generate(kind, n, case as u64 * 31 + n as u64);
             let d = angular::discrepancy(&SampleSet::new(pattern.clone()).unwrap()).value;
@@ -206,7 +209,8 @@ fn the_example_scene_file_in_the_repository_loads() {
 
 #[test]
 fn images_do_not_depend_on_the_threads_and_shadows_are_dark() {
-    let settings = Settings { width: 48, height: 32, patterns: PixelPatterns::Regenerate { kind: Kind::Jittered, n: 4, seed: 3 } };
+    let settings =
+        Settings { width: 48, height: 32, patterns: PixelPatterns::Regenerate { kind: Kind::Jittered, n: 4, seed: 3 } };
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
     let scene = Scene::spheres();

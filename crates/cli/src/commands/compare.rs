@@ -142,7 +142,13 @@ pub fn run(args: &Args) -> Result<()> {
          best-of-K draws K jittered sets and keeps the best; the optimiser (simulated annealing on the exact \
          discrepancy, moves aimed at the witness half-plane) gets the same number of exact evaluations, K, \
          from one jittered set or from the grid. Lower is better.\n",
-        args.out.display(), sizes_text, args.seeds, k, args.search_seeds, seconds, args.seeds
+        args.out.display(),
+        sizes_text,
+        args.seeds,
+        k,
+        args.search_seeds,
+        seconds,
+        args.seeds
     );
     let _ = writeln!(md, "![discrepancy against n, log-log](patterns.png)\n");
     let _ = writeln!(md, "| pattern | runs |{}", args.sizes.iter().map(|n| format!(" n = {n} |")).collect::<String>());
@@ -201,7 +207,16 @@ pub fn run(args: &Args) -> Result<()> {
     let mut entries = Vec::new();
     for row in &rows {
         for (cell, &n) in row.cells.iter().zip(&args.sizes) {
-            let _ = writeln!(csv, "\"{}\",{},{},{:?},{:?},{:?}", row.name, n, cell.values.len(), cell.mean(), cell.min(), cell.max());
+            let _ = writeln!(
+                csv,
+                "\"{}\",{},{},{:?},{:?},{:?}",
+                row.name,
+                n,
+                cell.values.len(),
+                cell.mean(),
+                cell.min(),
+                cell.max()
+            );
             entries.push(json!({
                 "pattern": row.name, "n": n, "runs": cell.values.len(),
                 "mean": cell.mean(), "min": cell.min(), "max": cell.max(), "values": cell.values,

@@ -124,13 +124,18 @@ pub fn run(args: &Args) -> Result<()> {
                 let settings = Settings {
                     width: w,
                     height: h,
-                    patterns: PixelPatterns::Regenerate { kind: Kind::Sobol, n: args.reference_spp, seed: args.seed ^ 0xbeef },
+                    patterns: PixelPatterns::Regenerate {
+                        kind: Kind::Sobol,
+                        n: args.reference_spp,
+                        seed: args.seed ^ 0xbeef,
+                    },
                 };
                 render(scene, &settings, &|r| bar.inc(r as u64))
             }
         };
         let directory = root.join(name);
-        std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
+        std::fs::create_dir_all(&directory)
+            .map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
         write_new(&directory.join("reference.png"), &reference.to_png())?;
         let (cx, cy, cw, ch) = crop_window(name, w, h);
         write_new(&directory.join("reference-crop4x.png"), &reference.crop_zoom(cx, cy, cw, ch, 4).to_png())?;
@@ -162,13 +167,18 @@ pub fn run(args: &Args) -> Result<()> {
     let (crop_w, cell_h) = (report[0].3.width, report[0].3.height);
     let widest = report
         .iter()
-        .flat_map(|(_, _, results, _)| results.iter().flat_map(|r| [Canvas::text_width(r.slug, 1), Canvas::text_width(&label(r), 1)]))
+        .flat_map(|(_, _, results, _)| {
+            results.iter().flat_map(|r| [Canvas::text_width(r.slug, 1), Canvas::text_width(&label(r), 1)])
+        })
         .max()
         .unwrap_or(0);
     let cell_w = crop_w.max(widest + 4);
     let (label_h, gap, left) = (34usize, 6usize, 110usize);
     let columns = list.len() + 1;
-    let title = format!("{} samples per pixel, 4x crops; D = exact half-plane discrepancy of the pattern, e = max error", args.spp);
+    let title = format!(
+        "{} samples per pixel, 4x crops; D = exact half-plane discrepancy of the pattern, e = max error",
+        args.spp
+    );
     let width = (left + columns * (cell_w + gap)).max(Canvas::text_width(&title, 1) + 12);
     let mut canvas = Canvas::new(width, 30 + report.len() * (cell_h + label_h + gap), Rgb::WHITE);
     canvas.text(6, 8, 1, Rgb::BLACK, &title);
@@ -224,10 +234,22 @@ pub fn run(args: &Args) -> Result<()> {
             let (d, e) = (format_significant(r.discrepancy, 4), r.errors);
             if let Some(p) = &r.edge {
                 let per_pixel_same = matches!(r.slug, "grid" | "random" | "jittered" | "best" | "optimised");
-                let bound = if per_pixel_same { if e.max <= r.discrepancy + 1e-6 { "yes" } else { "**no**" } } else { "n/a" };
+                let bound = if per_pixel_same {
+                    if e.max <= r.discrepancy + 1e-6 {
+                        "yes"
+                    } else {
+                        "**no**"
+                    }
+                } else {
+                    "n/a"
+                };
                 let (rmse, max) = (format_significant(e.rmse, 3), format_significant(e.max, 3));
                 if p.constant {
-                    let _ = writeln!(md, "| {} | {d} | {rmse} | {max} | {bound} | the same error in every edge pixel | | |", r.label);
+                    let _ = writeln!(
+                        md,
+                        "| {} | {d} | {rmse} | {max} | {bound} | the same error in every edge pixel | | |",
+                        r.label
+                    );
                 } else {
                     let _ = writeln!(
                         md,
@@ -240,7 +262,13 @@ pub fn run(args: &Args) -> Result<()> {
                     );
                 }
             } else {
-                let _ = writeln!(md, "| {} | {d} | {} | {} |", r.label, format_significant(e.rmse, 3), format_significant(e.max, 3));
+                let _ = writeln!(
+                    md,
+                    "| {} | {d} | {} | {} |",
+                    r.label,
+                    format_significant(e.rmse, 3),
+                    format_significant(e.max, 3)
+                );
             }
             json_rows.push(json!({
                 "pattern": r.slug, "label": r.label, "discrepancy": r.discrepancy,
@@ -270,8 +298,10 @@ pub fn run(args: &Args) -> Result<()> {
             ["grid", "random", "jittered", "best", "optimised"].iter().filter_map(|s| find("halfplane", s)).collect();
         let flatness = |r: &Result1| r.edge.as_ref().map_or(0.0, |p| p.flatness);
         let lag1 = |r: &Result1| r.edge.as_ref().map_or(0.0, |p| p.lag1_correlation);
-        let (flat_lo, flat_hi) =
-            fixed.iter().map(|r| flatness(r)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| (a.min(f), b.max(f)));
+        let (flat_lo, flat_hi) = fixed
+            .iter()
+            .map(|r| flatness(r))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| (a.min(f), b.max(f)));
         let grid_bound = 1.0 / (2.0 * (args.spp as f64).sqrt());
         let _ = writeln!(md, "## Reading the half-plane results\n");
         let _ = writeln!(
@@ -318,6 +348,9 @@ pub fn run(args: &Args) -> Result<()> {
     write_new(&root.join("report.md"), md.as_bytes())?;
     write_new(&root.join("report.json"), serde_json::to_string_pretty(&document).expect("JSON").as_bytes())?;
     output.finish()?;
-    println(&format!("{}/report.md, report.json, comparison.png and the images of each scene, in {seconds:.1} s", args.out.display()))?;
+    println(&format!(
+        "{}/report.md, report.json, comparison.png and the images of each scene, in {seconds:.1} s",
+        args.out.display()
+    ))?;
     Ok(())
 }

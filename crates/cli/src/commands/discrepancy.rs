@@ -71,7 +71,10 @@ pub fn run(args: &Args) -> Result<()> {
         }
         Algorithm::Angular => angular::discrepancy(&set),
         Algorithm::Arrangement => {
-            let bar = progress::bar(jaggies::sample_set::Distinct::new(set.points()).len() as u64, "building the arrangement");
+            let bar = progress::bar(
+                jaggies::sample_set::Distinct::new(set.points()).len() as u64,
+                "building the arrangement",
+            );
             let d = arrangement::discrepancy_with_progress(&set, args.memory_limit, &bar)?;
             bar.finish_and_clear();
             d

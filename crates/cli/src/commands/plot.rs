@@ -54,8 +54,14 @@ pub fn run(args: &Args) -> Result<()> {
     let out = OutputFile::prepare(&args.out)?;
     let d = angular::discrepancy(&set);
     let title = args.title.clone().unwrap_or_else(|| {
-        format!("{} ({} points)", args.file.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(), set.len())
+        format!(
+            "{} ({} points)",
+            args.file.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
+            set.len()
+        )
     });
-    let bytes = render(&args.out, pattern::WIDTH, pattern::HEIGHT, |p| pattern::draw(p, set.points(), &d, args.strata, &title))?;
+    let bytes = render(&args.out, pattern::WIDTH, pattern::HEIGHT, |p| {
+        pattern::draw(p, set.points(), &d, args.strata, &title)
+    })?;
     out.write(&bytes)
 }

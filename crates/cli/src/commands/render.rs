@@ -127,8 +127,9 @@ pub fn resolve(spec: &PatternSpec, mode: PerPixel, spp: usize, seed: u64, candid
             if matches!(spec, PatternSpec::File(_)) {
                 return Err(input("--per-pixel pool needs a generator, best or optimised: one file is one set"));
             }
-            let sets: Vec<Vec<Point>> =
-                (0..POOL as u64).map(|k| fixed_set(spec, spp, seed.wrapping_add(k), candidates)).collect::<Result<_>>()?;
+            let sets: Vec<Vec<Point>> = (0..POOL as u64)
+                .map(|k| fixed_set(spec, spp, seed.wrapping_add(k), candidates))
+                .collect::<Result<_>>()?;
             (PixelPatterns::Pool { sets: sets.clone(), seed }, sets, ", pool per pixel")
         }
         PerPixel::Scramble => match spec {
@@ -169,7 +170,11 @@ pub fn load_scene(name: &str, width: usize, height: usize, edge: Option<Edge>) -
 }
 
 pub fn parse_edge(s: &str) -> std::result::Result<Edge, String> {
-    let v: Vec<f64> = s.split(',').map(|t| t.trim().parse::<f64>()).collect::<std::result::Result<_, _>>().map_err(|_| format!("'{s}': expected a,b,c"))?;
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| format!("'{s}': expected a,b,c"))?;
     match v[..] {
         [a, b, c] if a.is_finite() && b.is_finite() && c.is_finite() && (a != 0.0 || b != 0.0) => Ok(Edge { a, b, c }),
         _ => Err(format!("'{s}': expected three finite numbers a,b,c with a, b not both 0")),
@@ -177,7 +182,11 @@ pub fn parse_edge(s: &str) -> std::result::Result<Edge, String> {
 }
 
 fn parse_crop(s: &str) -> std::result::Result<[usize; 4], String> {
-    let v: Vec<usize> = s.split(',').map(|t| t.trim().parse::<usize>()).collect::<std::result::Result<_, _>>().map_err(|_| format!("'{s}': expected x,y,w,h"))?;
+    let v: Vec<usize> = s
+        .split(',')
+        .map(|t| t.trim().parse::<usize>())
+        .collect::<std::result::Result<_, _>>()
+        .map_err(|_| format!("'{s}': expected x,y,w,h"))?;
     match v[..] {
         [x, y, w, h] if w > 0 && h > 0 => Ok([x, y, w, h]),
         _ => Err(format!("'{s}': expected four numbers x,y,w,h with w, h > 0")),

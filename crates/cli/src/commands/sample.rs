@@ -26,7 +26,8 @@ pub fn run(args: &Args) -> Result<()> {
     check_n(args.n)?;
     let out = args.out.as_deref().map(OutputFile::prepare).transpose()?;
     // Large patterns take seconds (a million poisson points: about 26 s): say so.
-    let spinner = (args.n >= 100_000).then(|| crate::progress::spinner(&format!("generating {} {} points", args.n, args.kind)));
+    let spinner =
+        (args.n >= 100_000).then(|| crate::progress::spinner(&format!("generating {} {} points", args.n, args.kind)));
     let points = generate(args.kind, args.n, args.seed.seed);
     if let Some(s) = spinner {
         s.finish_and_clear();

@@ -58,7 +58,14 @@ pub struct OptimizeArgs {
     pub run: RunArgs,
 }
 
-fn report(found: &Found, what: &str, extra: serde_json::Value, run: &RunArgs, out: Option<OutputFile>, seconds: f64) -> Result<()> {
+fn report(
+    found: &Found,
+    what: &str,
+    extra: serde_json::Value,
+    run: &RunArgs,
+    out: Option<OutputFile>,
+    seconds: f64,
+) -> Result<()> {
     let value = found.discrepancy.value.to_string();
     if let Some(file) = out {
         let comment = format!("{what}: exact half-plane discrepancy {value} = {}", found.discrepancy.exact());

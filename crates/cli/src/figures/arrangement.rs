@@ -32,7 +32,11 @@ pub fn arrangement_svg(arrangement: &Arrangement, levels: &Levels, points: &[Poi
         values.sort_by(f64::total_cmp);
         let (lo, hi) = (values[0], values[values.len() - 1]);
         let (q_lo, q_hi) = (values[values.len() / 20], values[values.len() - 1 - values.len() / 20]);
-        if hi - lo <= 3.0 * (q_hi - q_lo) { (lo, hi) } else { (q_lo, q_hi) }
+        if hi - lo <= 3.0 * (q_hi - q_lo) {
+            (lo, hi)
+        } else {
+            (q_lo, q_hi)
+        }
     };
     let (x0, x1, mut y0, mut y1);
     if crossings.is_empty() {
@@ -60,12 +64,12 @@ pub fn arrangement_svg(arrangement: &Arrangement, levels: &Levels, points: &[Poi
     let (left, right_panel) = (margin, 2.0 * margin + panel + 70.0);
     let to_dual = |p: Point| (left + (p.x - x0) / (x1 - x0) * panel, top + (y1 - p.y) / (y1 - y0) * panel);
 
-    svg.text((left + panel / 2.0, 28.0), 16.0, "middle", &format!(
-        "dual arrangement: {} lines, {} crossings, levels 0..{}",
-        lines.len(),
-        crossings.len(),
-        max_level
-    ));
+    svg.text(
+        (left + panel / 2.0, 28.0),
+        16.0,
+        "middle",
+        &format!("dual arrangement: {} lines, {} crossings, levels 0..{}", lines.len(), crossings.len(), max_level),
+    );
     svg.raw(&format!(
         r#"<clipPath id="window"><rect x="{left}" y="{top}" width="{panel}" height="{panel}"/></clipPath>"#
     ));
@@ -73,7 +77,13 @@ pub fn arrangement_svg(arrangement: &Arrangement, levels: &Levels, points: &[Poi
     let stroke = if lines.len() > 60 { 0.3 } else { 0.8 };
     for &p in lines {
         let l = dual_line(p);
-        svg.line(to_dual(Point::new(x0, l.at(x0))), to_dual(Point::new(x1, l.at(x1))), "#777", stroke, r#"clip-path="url(#window)""#);
+        svg.line(
+            to_dual(Point::new(x0, l.at(x0))),
+            to_dual(Point::new(x1, l.at(x1))),
+            "#777",
+            stroke,
+            r#"clip-path="url(#window)""#,
+        );
     }
     let radius = if crossings.len() > 2000 { 1.2 } else { 3.0 };
     for (c, level) in crossings.iter().filter(|(c, _)| c.x >= x0 && c.x <= x1 && c.y >= y0 && c.y <= y1) {
@@ -82,14 +92,27 @@ pub fn arrangement_svg(arrangement: &Arrangement, levels: &Levels, points: &[Poi
     }
     svg.text((left, top + panel + 18.0), 12.0, "start", &format!("x from {x0:.4} to {x1:.4}"));
     if outside > 0 {
-        svg.text((left, top + panel + 36.0), 12.0, "start", &format!("{outside} of {} crossings lie outside this window", crossings.len()));
+        svg.text(
+            (left, top + panel + 36.0),
+            12.0,
+            "start",
+            &format!("{outside} of {} crossings lie outside this window", crossings.len()),
+        );
     }
     svg.text((left + panel, top + panel + 18.0), 12.0, "end", &format!("y from {y0:.4} to {y1:.4}"));
     // Level colour bar.
     let bar_x = left + panel + 15.0;
     for k in 0..50 {
         let t = k as f64 / 49.0;
-        svg.rect(bar_x, top + panel - (k as f64 + 1.0) * panel / 50.0, 14.0, panel / 50.0 + 0.5, &viridis(t), "none", 0.0);
+        svg.rect(
+            bar_x,
+            top + panel - (k as f64 + 1.0) * panel / 50.0,
+            14.0,
+            panel / 50.0 + 0.5,
+            &viridis(t),
+            "none",
+            0.0,
+        );
     }
     svg.text((bar_x + 18.0, top + 10.0), 11.0, "start", &max_level.to_string());
     svg.text((bar_x + 18.0, top + panel), 11.0, "start", "0");
@@ -97,7 +120,12 @@ pub fn arrangement_svg(arrangement: &Arrangement, levels: &Levels, points: &[Poi
 
     // The primal points.
     let to_primal = |p: Point| (right_panel + p.x * panel, top + (1.0 - p.y) * panel);
-    svg.text((right_panel + panel / 2.0, 28.0), 16.0, "middle", &format!("{} sample points in the pixel", points.len()));
+    svg.text(
+        (right_panel + panel / 2.0, 28.0),
+        16.0,
+        "middle",
+        &format!("{} sample points in the pixel", points.len()),
+    );
     svg.rect(right_panel, top, panel, panel, "#fafafa", "#444", 1.0);
     for &p in points {
         svg.circle(to_primal(p), 3.5, "#1f3b73", "white");

@@ -15,8 +15,8 @@ pub struct Series {
 
 /// A qualitative palette with enough distinct colours for every pattern.
 pub const PALETTE: [&str; 17] = [
-    "#000000", "#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#46f0f0", "#f032e6",
-    "#9a6324", "#008080", "#800000", "#808000", "#000075", "#a9a9a9", "#bcbd22", "#17becf", "#ff7f0e",
+    "#000000", "#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#46f0f0", "#f032e6", "#9a6324", "#008080",
+    "#800000", "#808000", "#000075", "#a9a9a9", "#bcbd22", "#17becf", "#ff7f0e",
 ];
 
 /// Draws the series and the `n^(-1/2)` and `n^(-3/4)` reference slopes (both through the first

@@ -85,7 +85,9 @@ impl Painter for Canvas {
         self.fill_rect(x, y, w, h, fill);
     }
     fn frame(&mut self, x: f64, y: f64, w: f64, h: f64, stroke: Rgb, width: f64) {
-        for (a, b) in [((x, y), (x + w, y)), ((x + w, y), (x + w, y + h)), ((x + w, y + h), (x, y + h)), ((x, y + h), (x, y))] {
+        for (a, b) in
+            [((x, y), (x + w, y)), ((x + w, y), (x + w, y + h)), ((x + w, y + h), (x, y + h)), ((x, y + h), (x, y))]
+        {
             Canvas::line(self, a, b, width, stroke);
         }
     }

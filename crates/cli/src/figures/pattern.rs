@@ -62,7 +62,13 @@ pub fn draw(p: &mut dyn Painter, points: &[Point], d: &Discrepancy, strata: bool
         p.disc(to(q), radius, if inside { Rgb::hex("#2b2b2b") } else { Rgb::hex("#3a6fb0") });
     }
     let kind = if w.closed { "closed" } else { "open" };
-    let first = format!("worst {} half-plane (shaded): {} of {} points, area {}", kind, w.count, d.n, format_significant(w.area, 5));
+    let first = format!(
+        "worst {} half-plane (shaded): {} of {} points, area {}",
+        kind,
+        w.count,
+        d.n,
+        format_significant(w.area, 5)
+    );
     let second = format!(
         "{}{}",
         if excess { "too many points for its area" } else { "too few points for its area" },

@@ -42,7 +42,11 @@ impl Svg {
     }
 
     pub fn circle(&mut self, c: (f64, f64), r: f64, fill: &str, stroke: &str) {
-        let _ = writeln!(self.body, r#"<circle cx="{:.2}" cy="{:.2}" r="{r}" fill="{fill}" stroke="{stroke}" stroke-width="0.5"/>"#, c.0, c.1);
+        let _ = writeln!(
+            self.body,
+            r#"<circle cx="{:.2}" cy="{:.2}" r="{r}" fill="{fill}" stroke="{stroke}" stroke-width="0.5"/>"#,
+            c.0, c.1
+        );
     }
 
     pub fn text(&mut self, at: (f64, f64), size: f64, anchor: &str, text: &str) {

@@ -353,7 +353,7 @@ impl Dcel {
         let t = f.twin();
         let (y, f_next, t_prev) = (self.destination(f), self.next(f), self.prev(t));
         let n = self.push_edge(v, y, [self.face(f), self.face(t)]); // forward: v → y
-        // t = y → x becomes v → x; n.twin() = y → v comes before it.
+                                                                    // t = y → x becomes v → x; n.twin() = y → v comes before it.
         self.he_mut(t).origin = v;
         self.link(f, n);
         self.link(n, f_next);

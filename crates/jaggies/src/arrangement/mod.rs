@@ -45,7 +45,9 @@ pub mod levels;
 
 pub use dcel::{Dcel, EdgeId, FaceId, HalfEdgeId, Invalid, VertexId};
 
-use crate::predicates::{cmp_dual_at_minus_infinity, cmp_dual_at_plus_infinity, cmp_f64, dual_line_above_vertex, Point, Sign};
+use crate::predicates::{
+    cmp_dual_at_minus_infinity, cmp_dual_at_plus_infinity, cmp_f64, dual_line_above_vertex, Point, Sign,
+};
 use crate::sample_set::Distinct;
 use std::cmp::Ordering;
 
@@ -411,9 +413,8 @@ impl Arrangement {
         for h in self.dcel.around(w) {
             *visits += 1;
             let s = self.lines[self.edge_line[h.edge().index()] as usize];
-            let steeper = |best: &Option<(Point, HalfEdgeId)>| {
-                best.is_none_or(|(b, _)| cmp_f64(s.x, b.x) == Ordering::Greater)
-            };
+            let steeper =
+                |best: &Option<(Point, HalfEdgeId)>| best.is_none_or(|(b, _)| cmp_f64(s.x, b.x) == Ordering::Greater);
             if h.is_forward() {
                 if cmp_f64(s.x, r.x) == Ordering::Less && steeper(&right) {
                     right = Some((s, h));
@@ -446,11 +447,13 @@ impl Arrangement {
                 continue;
             }
             let on = |k: VertexKind| match k {
-                VertexKind::Crossing(x, y) => x == line || y == line || {
-                    // A third line through the crossing: the vertex lies on it exactly.
-                    let (p, q) = (self.lines[x as usize], self.lines[y as usize]);
-                    dual_line_above_vertex(self.lines[line as usize], p, q) == Sign::Zero
-                },
+                VertexKind::Crossing(x, y) => {
+                    x == line || y == line || {
+                        // A third line through the crossing: the vertex lies on it exactly.
+                        let (p, q) = (self.lines[x as usize], self.lines[y as usize]);
+                        dual_line_above_vertex(self.lines[line as usize], p, q) == Sign::Zero
+                    }
+                }
                 VertexKind::LeftEnd(s) | VertexKind::RightEnd(s) => s == line,
             };
             if !on(a) || !on(b) {
@@ -492,4 +495,3 @@ impl Arrangement {
         crate::predicates::cmp_pencil_direction(p, q, hq, s, hs)
     }
 }
-

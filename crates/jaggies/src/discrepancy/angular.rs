@@ -130,7 +130,12 @@ pub fn discrepancy_with_progress(set: &SampleSet, progress: &dyn Progress) -> Re
 
 /// Sequential, with caller-provided buffers (`weights` from [`weights_with_partners`]): the inner
 /// loop of searches that evaluate many small sets.
-pub(crate) fn discrepancy_of_distinct(d: &Distinct, fractions: &[f64], weights: &[u32], scratch: &mut Scratch) -> Discrepancy {
+pub(crate) fn discrepancy_of_distinct(
+    d: &Distinct,
+    fractions: &[f64],
+    weights: &[u32],
+    scratch: &mut Scratch,
+) -> Discrepancy {
     let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
     let regular = coordinates_are_regular(&d.points);
     for i in 0..d.len() {
@@ -298,10 +303,7 @@ impl BucketSort {
 /// `a < b`, which for sorted keys is [`cmp_pencil_keys`]`(key(a), key(b)) == Some(Less)`.
 #[inline]
 fn certainly_before(a: u64, b: u64) -> bool {
-    debug_assert_eq!(
-        (b >> 32) >= (a >> 32) + 2,
-        cmp_pencil_keys(key_of(a), key_of(b)) == Some(Ordering::Less)
-    );
+    debug_assert_eq!((b >> 32) >= (a >> 32) + 2, cmp_pencil_keys(key_of(a), key_of(b)) == Some(Ordering::Less));
     (b >> 32) >= (a >> 32) + 2
 }
 
@@ -495,10 +497,7 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scratch: &mut S
                 representative = entry;
             }
             e += 1;
-            if e == order.len()
-                || group_ends(entry)
-                || pencil.cmp_exact(entry, order[e]) == Ordering::Less
-            {
+            if e == order.len() || group_ends(entry) || pencil.cmp_exact(entry, order[e]) == Ordering::Less {
                 break;
             }
         }
@@ -535,10 +534,11 @@ fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scratch: &mut S
             continue;
         }
         let key = key_of(c.entry);
-        let prunable = !*no_pruning && last_area.is_some_and(|(area, last_key)| {
-            let reach = area_reach(key.abs_diff(last_key), lipschitz);
-            best.cannot_improve(c.left, c.on, area - reach, area + reach)
-        });
+        let prunable = !*no_pruning
+            && last_area.is_some_and(|(area, last_key)| {
+                let reach = area_reach(key.abs_diff(last_key), lipschitz);
+                best.cannot_improve(c.left, c.on, area - reach, area + reach)
+            });
         if !prunable {
             // Directed towards the later point: its direction is the folded one, `u.0 ≥ 0`.
             let u = (to.x - from.x, to.y - from.y);
@@ -604,8 +604,12 @@ mod tests {
             let fractions = fractions(d.n);
             let weights = weights_with_partners(&d);
             let pruned = discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
-            let full =
-                discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch { no_pruning: true, ..Scratch::default() });
+            let full = discrepancy_of_distinct(
+                &d,
+                &fractions,
+                &weights,
+                &mut Scratch { no_pruning: true, ..Scratch::default() },
+            );
             assert_eq!(pruned, full, "seed {seed}");
         }
     }

@@ -28,7 +28,11 @@ pub fn discrepancy(set: &SampleSet, memory_limit: usize) -> Result<Discrepancy, 
 
 /// As [`discrepancy`], reporting each line inserted into the arrangement to `progress` (one unit
 /// per distinct point) and stopping when it asks: [`Error::TooLarge`] or [`Error::Cancelled`].
-pub fn discrepancy_with_progress(set: &SampleSet, memory_limit: usize, progress: &dyn Progress) -> Result<Discrepancy, Error> {
+pub fn discrepancy_with_progress(
+    set: &SampleSet,
+    memory_limit: usize,
+    progress: &dyn Progress,
+) -> Result<Discrepancy, Error> {
     let d = distinct(set);
     Arrangement::check_memory(d.len(), memory_limit)?;
     let arrangement = Arrangement::from_distinct_with_progress(&d, progress)?;

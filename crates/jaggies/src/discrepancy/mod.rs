@@ -239,7 +239,13 @@ impl Contender {
     /// right one, so the points strictly left are the others.
     fn folded(self, n: u32) -> Contender {
         if cmp_lex(self.a, self.b) == Ordering::Greater {
-            Contender { a: self.b, b: self.a, kinds: [self.kinds[1], self.kinds[0]], left: n - self.left - self.on, ..self }
+            Contender {
+                a: self.b,
+                b: self.a,
+                kinds: [self.kinds[1], self.kinds[0]],
+                left: n - self.left - self.on,
+                ..self
+            }
         } else {
             self
         }

@@ -199,9 +199,17 @@ fn may_reach(left: i32x4, on: i32x4, area: f64x4, reciprocal: f64x4, threshold: 
     (closed.simd_gt(value) | open.simd_gt(value) | area.simd_ne(area)).to_bitmask()
 }
 
-
 #[allow(clippy::too_many_arguments)]
-fn centre(d: &Distinct, row: &[i32], xs: &[f64], ys: &[f64], i: usize, regular: bool, lanes: &mut Lanes, best: &mut Best) {
+fn centre(
+    d: &Distinct,
+    row: &[i32],
+    xs: &[f64],
+    ys: &[f64],
+    i: usize,
+    regular: bool,
+    lanes: &mut Lanes,
+    best: &mut Best,
+) {
     let c = d.points[i];
     let m = d.len();
     let weight = d.weights[i];

@@ -116,7 +116,11 @@ impl Fixed {
         let mut out = [0; LIMBS];
         for k in (words..LIMBS).rev() {
             let v = self.0[k - words];
-            out[k] = if bits == 0 { v } else { v << bits | if k > words { self.0[k - words - 1] >> (64 - bits) } else { 0 } };
+            out[k] = if bits == 0 {
+                v
+            } else {
+                v << bits | if k > words { self.0[k - words - 1] >> (64 - bits) } else { 0 }
+            };
         }
         Fixed(out)
     }
@@ -127,7 +131,11 @@ impl Fixed {
         let mut out = [0; LIMBS];
         for k in 0..LIMBS.saturating_sub(words) {
             let v = self.0[k + words];
-            out[k] = if bits == 0 { v } else { v >> bits | if k + words + 1 < LIMBS { self.0[k + words + 1] << (64 - bits) } else { 0 } };
+            out[k] = if bits == 0 {
+                v
+            } else {
+                v >> bits | if k + words + 1 < LIMBS { self.0[k + words + 1] << (64 - bits) } else { 0 }
+            };
         }
         Fixed(out)
     }
@@ -191,7 +199,8 @@ impl FixedRatio {
         }
         let d = numerator.bits() as i32 - denominator.bits() as i32;
         let k = (55 - d).min(1074 + 2);
-        let (a, b) = if k >= 0 { (numerator.shl(k as u32), denominator) } else { (numerator, denominator.shl((-k) as u32)) };
+        let (a, b) =
+            if k >= 0 { (numerator.shl(k as u32), denominator) } else { (numerator, denominator.shl((-k) as u32)) };
         // Estimate the quotient (below 2^57) from the top 64 bits of b, then correct it exactly.
         let t = b.bits().saturating_sub(64);
         let b_top = b.shr(t).0[0];
@@ -227,7 +236,14 @@ fn scaled(x: f64, scale: i32) -> u64 {
 
 /// The exact values of the line `a → b`: `(closed, open, area)` as in [`super::line_values`], for
 /// coordinates that are multiples of `2^-scale`, `scale ≤ MAX_SCALE`.
-pub(super) fn values(a: Point, b: Point, left: u32, on: u32, n: u32, scale: i32) -> (FixedRatio, FixedRatio, FixedRatio) {
+pub(super) fn values(
+    a: Point,
+    b: Point,
+    left: u32,
+    on: u32,
+    n: u32,
+    scale: i32,
+) -> (FixedRatio, FixedRatio, FixedRatio) {
     debug_assert!((0..=MAX_SCALE).contains(&scale));
     let (ax, ay, bx, by) = (scaled(a.x, scale), scaled(a.y, scale), scaled(b.x, scale), scaled(b.y, scale));
     let one = 1u64 << scale;
@@ -284,9 +300,13 @@ mod tests {
         for case in 0..20_000 {
             let (numerator, denominator) = if case % 3 == 0 {
                 let m = (rng.next() >> 10) | 1;
-                (Fixed::from_u128(m as u128).shl((rng.next() % 200) as u32), Fixed::from_u128(1).shl((rng.next() % 270) as u32))
+                (
+                    Fixed::from_u128(m as u128).shl((rng.next() % 200) as u32),
+                    Fixed::from_u128(1).shl((rng.next() % 270) as u32),
+                )
             } else {
-                let n = Fixed::from_u128(rng.next() as u128 | (rng.next() as u128) << 64).shl((rng.next() % 148) as u32);
+                let n =
+                    Fixed::from_u128(rng.next() as u128 | (rng.next() as u128) << 64).shl((rng.next() % 148) as u32);
                 let d = Fixed::from_u128(rng.next() as u128 | 1).shl((rng.next() % 200) as u32);
                 (n, d)
             };

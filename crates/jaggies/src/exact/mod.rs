@@ -74,13 +74,7 @@ pub(super) fn odd_decomposition(x: f64) -> (u64, i32) {
 
 /// The smallest `S ≥ 0` such that every value times `2^S` is an integer.
 fn common_scale(values: &[f64]) -> i32 {
-    values
-        .iter()
-        .filter(|&&v| v != 0.0)
-        .map(|&v| -odd_decomposition(v).1)
-        .max()
-        .unwrap_or(0)
-        .max(0)
+    values.iter().filter(|&&v| v != 0.0).map(|&v| -odd_decomposition(v).1).max().unwrap_or(0).max(0)
 }
 
 /// `x · 2^scale` as an exact integer (`x ≥ 0`, `x · 2^scale` an integer).
@@ -103,7 +97,8 @@ pub(crate) struct Ratio<const L: usize> {
 
 /// The exact area left of `a → b` as a ratio: `(numerator, denominator)` with `denominator > 0`.
 fn area_left_of<const L: usize>(a: Point, b: Point, scale: i32) -> Ratio<L> {
-    let (ax, ay, bx, by) = (scaled::<L>(a.x, scale), scaled::<L>(a.y, scale), scaled::<L>(b.x, scale), scaled::<L>(b.y, scale));
+    let (ax, ay, bx, by) =
+        (scaled::<L>(a.x, scale), scaled::<L>(a.y, scale), scaled::<L>(b.x, scale), scaled::<L>(b.y, scale));
     let one = Wide::<L>::from_shifted(1, scale as u32);
     let ux = bx.sub(&ax);
     let uy = by.sub(&ay);
@@ -266,7 +261,8 @@ impl ExactValue {
         let r = self.as_ratio::<WIDE>();
         let (n, d) = (r.numerator.abs().to_biguint(), r.denominator.to_biguint());
         let g = n.gcd(&d);
-        let (n, d) = if g == num_bigint::BigUint::from(0u32) { (n, num_bigint::BigUint::from(1u32)) } else { (n / &g, d / &g) };
+        let (n, d) =
+            if g == num_bigint::BigUint::from(0u32) { (n, num_bigint::BigUint::from(1u32)) } else { (n / &g, d / &g) };
         let sign = if r.numerator.is_negative() { "-" } else { "" };
         (format!("{sign}{n}"), d.to_string())
     }
@@ -371,7 +367,14 @@ impl LineValues {
     }
 }
 
-fn values_in<const L: usize>(a: Point, b: Point, left: u32, on: u32, n: u32, scale: i32) -> (Ratio<L>, Ratio<L>, Ratio<L>) {
+fn values_in<const L: usize>(
+    a: Point,
+    b: Point,
+    left: u32,
+    on: u32,
+    n: u32,
+    scale: i32,
+) -> (Ratio<L>, Ratio<L>, Ratio<L>) {
     debug_assert!(a != b);
     let area = area_left_of::<L>(a, b, scale);
     let n_wide = Wide::<L>::from_u64(n as u64);
@@ -501,7 +504,10 @@ mod tests {
         };
         let mut checked = 0;
         for _ in 0..30_000 {
-            let (a, b) = (Point::new(coordinate(&mut rng), coordinate(&mut rng)), Point::new(coordinate(&mut rng), coordinate(&mut rng)));
+            let (a, b) = (
+                Point::new(coordinate(&mut rng), coordinate(&mut rng)),
+                Point::new(coordinate(&mut rng), coordinate(&mut rng)),
+            );
             if a == b {
                 continue;
             }

@@ -243,7 +243,6 @@ impl<const L: usize> Wide<L> {
     }
 }
 
-
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;

@@ -79,11 +79,13 @@ impl Grid {
     fn neighbours(&self, points: &[Point], i: usize, mut visit: impl FnMut(usize)) {
         let size = self.size as isize;
         let p = points[i];
-        let (ci, cj) = (((p.x * self.size as f64) as isize).min(size - 1), ((p.y * self.size as f64) as isize).min(size - 1));
+        let (ci, cj) =
+            (((p.x * self.size as f64) as isize).min(size - 1), ((p.y * self.size as f64) as isize).min(size - 1));
         let span = if size >= 3 { -1..=1 } else { 0..=size - 1 };
         for dj in span.clone() {
             for di in span.clone() {
-                let (x, y) = if size >= 3 { ((ci + di).rem_euclid(size), (cj + dj).rem_euclid(size)) } else { (di, dj) };
+                let (x, y) =
+                    if size >= 3 { ((ci + di).rem_euclid(size), (cj + dj).rem_euclid(size)) } else { (di, dj) };
                 let c = (y * size + x) as usize;
                 for &j in &self.indices[self.starts[c]..self.starts[c + 1]] {
                     if j != i {

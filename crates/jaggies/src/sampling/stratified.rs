@@ -56,7 +56,13 @@ pub fn nrooks(n: usize, seed: u64) -> Vec<Point> {
 
 /// The canonical multi-jittered arrangement with given sub-positions: cell `(i, j)` holds the point
 /// in fine column `i·r + sx(i, j)` and fine row `j·c + sy(i, j)`, jittered within them.
-fn canonical(r: usize, c: usize, sx: impl Fn(usize, usize) -> usize, sy: impl Fn(usize, usize) -> usize, rng: &mut Rng) -> Vec<Point> {
+fn canonical(
+    r: usize,
+    c: usize,
+    sx: impl Fn(usize, usize) -> usize,
+    sy: impl Fn(usize, usize) -> usize,
+    rng: &mut Rng,
+) -> Vec<Point> {
     let n = (r * c) as f64;
     let mut points = Vec::with_capacity(r * c);
     for j in 0..r {

@@ -90,7 +90,11 @@ pub fn assert_witness_attains(set: &SampleSet, d: &Discrepancy, context: &str) {
         Side::Left => area_left_exact(d.witness.through[0], d.witness.through[1]),
         Side::Right => area_left_exact(d.witness.through[1], d.witness.through[0]),
     };
-    assert_eq!(rounded(&area).to_bits(), d.witness.area.to_bits(), "{context}: the witness's area is not its rounded exact area");
+    assert_eq!(
+        rounded(&area).to_bits(),
+        d.witness.area.to_bits(),
+        "{context}: the witness's area is not its rounded exact area"
+    );
 }
 
 pub fn parse_rational(s: &str) -> Q {
