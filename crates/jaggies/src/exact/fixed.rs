@@ -24,6 +24,8 @@ pub(super) const MAX_SCALE: i32 = 60;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) struct Fixed([u64; LIMBS]);
 
+// Carries run through parallel arrays limb by limb: indexed loops read better than zipped iterators.
+#[allow(clippy::needless_range_loop)]
 impl Fixed {
     const ZERO: Fixed = Fixed([0; LIMBS]);
 
@@ -189,8 +191,8 @@ pub(super) struct FixedRatio {
 }
 
 impl FixedRatio {
-    /// The nearest double, ties to even (as [`super::Ratio::to_f64`]).
-    pub(super) fn to_f64(&self) -> f64 {
+    /// The nearest double, ties to even (as [`super::Ratio::nearest_double`]).
+    pub(super) fn nearest_double(&self) -> f64 {
         let negative = self.numerator.is_negative();
         let numerator = if negative { self.numerator.neg() } else { self.numerator };
         let denominator = self.denominator;
@@ -312,9 +314,9 @@ mod tests {
             };
             let fixed = FixedRatio { numerator, denominator };
             let wide = Ratio::<12> { numerator: numerator.to_wide(), denominator: denominator.to_wide() };
-            assert_eq!(fixed.to_f64().to_bits(), wide.to_f64().to_bits(), "case {case}");
+            assert_eq!(fixed.nearest_double().to_bits(), wide.nearest_double().to_bits(), "case {case}");
             let negative = FixedRatio { numerator: numerator.neg(), denominator };
-            assert_eq!(negative.to_f64(), -fixed.to_f64());
+            assert_eq!(negative.nearest_double(), -fixed.nearest_double());
         }
     }
 }

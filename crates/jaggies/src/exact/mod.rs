@@ -139,7 +139,7 @@ impl<const L: usize> Ratio<L> {
     }
 
     /// The nearest double, ties to even.
-    fn to_f64(&self) -> f64 {
+    fn nearest_double(&self) -> f64 {
         let negative = self.numerator.is_negative();
         let (numerator, denominator) = (self.numerator.abs(), self.denominator);
         if numerator.is_zero() {
@@ -243,8 +243,8 @@ impl ExactValue {
     /// The nearest double (ties to even).
     pub fn to_f64(&self) -> f64 {
         match &self.ratio {
-            Tier::Fixed(r) => r.to_f64(),
-            Tier::Wide(r) => r.to_f64(),
+            Tier::Fixed(r) => r.nearest_double(),
+            Tier::Wide(r) => r.nearest_double(),
         }
     }
 
@@ -259,7 +259,7 @@ impl ExactValue {
     pub fn lowest_terms(&self) -> (String, String) {
         use num_integer::Integer;
         let r = self.as_ratio::<WIDE>();
-        let (n, d) = (r.numerator.abs().to_biguint(), r.denominator.to_biguint());
+        let (n, d) = (r.numerator.abs().biguint(), r.denominator.biguint());
         let g = n.gcd(&d);
         let (n, d) =
             if g == num_bigint::BigUint::from(0u32) { (n, num_bigint::BigUint::from(1u32)) } else { (n / &g, d / &g) };
@@ -449,7 +449,7 @@ mod tests {
             }
             let r = Ratio { numerator: a, denominator: b };
             let expected = rounded_by_decimal(&big(&a), &big(&b));
-            assert_eq!(r.to_f64().to_bits(), expected.to_bits(), "{} / {}", big(&a), big(&b));
+            assert_eq!(r.nearest_double().to_bits(), expected.to_bits(), "{} / {}", big(&a), big(&b));
             checked += 1;
         }
         assert!(checked > 5000);
@@ -457,7 +457,7 @@ mod tests {
         for (n, shift) in [(1u64, 1074u32), (3, 1075), (1, 1075), (1, 1076), (5, 1076), (7, 1100), (12345, 1080)] {
             let r = Ratio::<40> { numerator: Wide::from_u64(n), denominator: Wide::from_u64(1).shl(shift) };
             let expected = rounded_by_decimal(&BigInt::from(n), &(BigInt::from(1) << shift));
-            assert_eq!(r.to_f64().to_bits(), expected.to_bits(), "{n} / 2^{shift}");
+            assert_eq!(r.nearest_double().to_bits(), expected.to_bits(), "{n} / 2^{shift}");
         }
     }
 

@@ -233,7 +233,7 @@ impl<const L: usize> Wide<L> {
         out
     }
 
-    pub(crate) fn to_biguint(&self) -> num_bigint::BigUint {
+    pub(crate) fn biguint(&self) -> num_bigint::BigUint {
         let mut words = Vec::with_capacity(2 * self.len);
         for &l in &self.limbs[..self.len] {
             words.push(l as u32);
@@ -250,7 +250,7 @@ pub(crate) mod tests {
 
     pub(crate) fn big<const L: usize>(w: &Wide<L>) -> BigInt {
         let sign = if w.is_negative() { BigSign::Minus } else { BigSign::Plus };
-        BigInt::from_biguint(sign, w.to_biguint())
+        BigInt::from_biguint(sign, w.biguint())
     }
 
     /// A small xorshift generator for the tests of this module and its siblings.
@@ -288,7 +288,7 @@ pub(crate) mod tests {
             assert_eq!(big(&a.mul(&b)), big(&a) * big(&b));
             let s = (rng.next() % 200) as u32;
             assert_eq!(big(&a.shl(s)), big(&a) << s);
-            let magnitude = BigInt::from_biguint(BigSign::Plus, a.to_biguint());
+            let magnitude = BigInt::from_biguint(BigSign::Plus, a.biguint());
             assert_eq!(big(&a.abs().shr_magnitude(s)), magnitude >> s);
             assert_eq!(a.cmp(&b), big(&a).cmp(&big(&b)));
         }
