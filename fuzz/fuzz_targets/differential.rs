@@ -4,7 +4,7 @@
 //! subnormals and tiny values, lattice points, 0, ½ and 1, and points a few ulps from another.
 #![no_main]
 
-use jaggies::discrepancy::{angular, arrangement, brute, check};
+use jaggies::discrepancy::{angular, arrangement, brute};
 use jaggies::{Evaluator, Point, SampleSet};
 use libfuzzer_sys::fuzz_target;
 
@@ -56,6 +56,6 @@ fuzz_target!(|data: &[u8]| {
     assert_eq!(angular::discrepancy(&set), reference, "angular");
     assert_eq!(arrangement::discrepancy(&set, 1 << 30).unwrap(), reference, "arrangement");
     assert_eq!(Evaluator::new().evaluate(&set), reference, "evaluator");
-    assert_eq!(check::recount(&reference.witness, set.points()), reference.witness.count, "the witness's count");
+    assert_eq!(reference.witness.count_in(set.points()), reference.witness.count, "the witness's count");
     assert_eq!(reference.exact().to_f64().to_bits(), reference.value.to_bits(), "the value is the exact value rounded");
 });

@@ -45,16 +45,47 @@ pub type Result<T> = std::result::Result<T, CliError>;
 /// interruption (exit code 1, like an internal stop).
 impl From<jaggies::Error> for CliError {
     fn from(e: jaggies::Error) -> CliError {
-        if e.is_input() {
-            CliError::Input(e.to_string())
-        } else {
-            CliError::Internal(e.to_string())
+        match e {
+            jaggies::Error::InvalidArgument { name, message } => {
+                CliError::Input(format!("{}: {message}", option_names(name)))
+            }
+            e if e.is_input() => CliError::Input(e.to_string()),
+            e => CliError::Internal(e.to_string()),
         }
     }
+}
+
+/// The library's argument names as the command line's options: `candidates` is `--candidates`,
+/// `search_seeds` `--search-seeds`, `n` `-n`; lists such as `width and height` keep their words.
+fn option_names(name: &str) -> String {
+    name.split(' ')
+        .map(|word| {
+            let (bare, comma) = word.strip_suffix(',').map_or((word, ""), |w| (w, ","));
+            match bare {
+                "and" => word.to_string(),
+                "n" => format!("-n{comma}"),
+                _ => format!("--{}{comma}", bare.replace('_', "-")),
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 impl From<jaggies::progress::Cancelled> for CliError {
     fn from(_: jaggies::progress::Cancelled) -> CliError {
         CliError::Internal("cancelled".into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn library_argument_names_become_options() {
+        assert_eq!(super::option_names("candidates"), "--candidates");
+        assert_eq!(super::option_names("n"), "-n");
+        assert_eq!(
+            super::option_names("seeds, search_seeds and candidates"),
+            "--seeds, --search-seeds and --candidates"
+        );
     }
 }

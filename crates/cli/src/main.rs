@@ -5,7 +5,6 @@
 mod args;
 mod commands;
 mod error;
-mod figures;
 mod input;
 mod output;
 mod progress;
@@ -45,31 +44,14 @@ enum Command {
     Demo(commands::demo::Args),
 }
 
-/// The most threads `--threads` takes: more only cost time to start (100,000 took minutes and then
-/// aborted).
-fn max_threads() -> usize {
-    let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
-    (4 * cores).max(256)
+/// Runs the command on `--threads` threads (the library checks the count).
+fn run(cli: Cli) -> error::Result<()> {
+    let command = cli.command;
+    jaggies::parallel::with_threads(cli.threads, move || dispatch(command))?
 }
 
-fn run(cli: Cli) -> error::Result<()> {
-    if let Some(threads) = cli.threads {
-        if threads == 0 {
-            return Err(error::input("--threads: must be at least 1"));
-        }
-        if threads > max_threads() {
-            return Err(error::input(format!(
-                "--threads {threads}: at most {} (this machine has {} cores)",
-                max_threads(),
-                std::thread::available_parallelism().map_or(1, |c| c.get())
-            )));
-        }
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build_global()
-            .map_err(|e| error::internal(format!("cannot start {threads} threads: {e}")))?;
-    }
-    match cli.command {
+fn dispatch(command: Command) -> error::Result<()> {
+    match command {
         Command::Discrepancy(args) => commands::discrepancy::run(&args),
         Command::Arrangement(args) => commands::arrangement::run(&args),
         Command::Sample(args) => commands::sample::run(&args),
@@ -83,8 +65,9 @@ fn run(cli: Cli) -> error::Result<()> {
 }
 
 fn main() {
-    let cli = Cli::parse(); // usage errors exit with code 2
-                            // A panic is a bug, never the user's fault: report it as an internal error (exit code 1).
+    // Usage errors exit with code 2.
+    let cli = Cli::parse();
+    // A panic is a bug, never the user's fault: report it as an internal error (exit code 1).
     std::panic::set_hook(Box::new(|info| {
         eprintln!("jaggies: internal error: {info}");
     }));

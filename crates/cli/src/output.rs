@@ -14,13 +14,11 @@
 //!
 //! Temporary files are removed if the command fails, and by the interrupt handler on Ctrl-C.
 //!
-//! *Standard output* ([`print`]). A closed pipe (`jaggies sample … | head -1`) ends the command
+//! *Standard output* ([`print()`]). A closed pipe (`jaggies sample … | head -1`) ends the command
 //! quietly with exit code 0; any other failure to write (a full disk) is an error with exit code 1.
 
 use crate::error::{input, internal, CliError, Result};
-use jaggies::discrepancy::{Discrepancy, Side, Through};
-use jaggies::Point;
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::fs::{File, OpenOptions};
 use std::io::{ErrorKind, Write};
 use std::os::unix::fs::{FileTypeExt, MetadataExt, PermissionsExt};
@@ -265,7 +263,7 @@ pub fn print(text: &str) -> Result<()> {
     })
 }
 
-/// [`print`] with a newline.
+/// [`print()`] with a newline.
 pub fn println(text: &str) -> Result<()> {
     print(&format!("{text}\n"))
 }
@@ -281,43 +279,6 @@ pub fn peak_rss_bytes() -> Option<u64> {
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
     Some(kib * 1024)
-}
-
-pub fn point_json(p: Point) -> Value {
-    json!([p.x, p.y])
-}
-
-pub fn points_json(points: &[Point]) -> Value {
-    Value::Array(points.iter().map(|&p| point_json(p)).collect())
-}
-
-/// The witness of a discrepancy as JSON: the two exact points of its line, which side, open or
-/// closed, the area and the count.
-pub fn witness_json(d: &Discrepancy) -> Value {
-    let w = &d.witness;
-    let kind = |k: Through| match k {
-        Through::Sample => "sample",
-        Through::Boundary => "boundary",
-    };
-    let side = match w.side {
-        Side::Left => "left",
-        Side::Right => "right",
-    };
-    json!({
-        "through": [point_json(w.through[0]), point_json(w.through[1])],
-        "through_kinds": [kind(w.kinds[0]), kind(w.kinds[1])],
-        "side": side,
-        "closed": w.closed,
-        "area": w.area,
-        "count": w.count,
-        "description": format!(
-            "the {} half-plane {} of the directed line from ({}, {}) to ({}, {}): {} of {} points, area {}",
-            if w.closed { "closed" } else { "open" },
-            side,
-            w.through[0].x, w.through[0].y, w.through[1].x, w.through[1].y,
-            w.count, d.n, w.area
-        ),
-    })
 }
 
 /// A size in bytes: a number, optionally with K, M, G or T (powers of 1024), optionally followed by

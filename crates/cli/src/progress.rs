@@ -60,14 +60,6 @@ pub fn rate(per_second: f64) -> String {
 pub struct Bar(ProgressBar);
 
 impl Bar {
-    pub fn inc(&self, units: u64) {
-        self.0.inc(units);
-    }
-
-    pub fn set_message(&self, message: impl Into<std::borrow::Cow<'static, str>>) {
-        self.0.set_message(message);
-    }
-
     pub fn finish_and_clear(&self) {
         self.0.finish_and_clear();
     }

@@ -111,12 +111,9 @@ fn usage_errors_exit_2() {
 fn threads_do_not_change_the_answer() {
     // 200 points: enough for the parallel path.
     let mut text = String::new();
-    let mut s = 1u64;
+    let mut rng = jaggies::sampling::rng::Rng::new(1);
     for _ in 0..200 {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        let x = (s >> 11) as f64 / (1u64 << 53) as f64;
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        let y = (s >> 11) as f64 / (1u64 << 53) as f64;
+        let (x, y) = (rng.unit(), rng.unit());
         text.push_str(&format!("{x:?} {y:?}\n"));
     }
     let one = jaggies(&["--threads", "1", "discrepancy", "--json"], &text);

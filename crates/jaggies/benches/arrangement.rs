@@ -3,15 +3,14 @@
 //! Peak memory is measured per process by `jaggies arrangement --json` (see docs/benchmarks.md).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use jaggies::arrangement::{levels::levels, Arrangement};
+use jaggies::arrangement::Arrangement;
 use jaggies::discrepancy::{angular, arrangement};
-use jaggies::sample_set::Distinct;
 use jaggies::sampling::{generate, Kind};
 use jaggies::SampleSet;
 use std::time::Duration;
 
 fn random_set(n: usize, seed: u64) -> SampleSet {
-    SampleSet::new(generate(Kind::Random, n, seed)).unwrap()
+    generate(Kind::Random, n, seed).unwrap()
 }
 
 fn bench(c: &mut Criterion) {
@@ -20,11 +19,11 @@ fn bench(c: &mut Criterion) {
     group.sample_size(10).warm_up_time(Duration::from_secs(1));
     for n in [256usize, 1024, 2048, 4096] {
         let set = random_set(n, 0x6a61_6767 + n as u64);
-        let d = Distinct::new(set.points());
         group.measurement_time(Duration::from_secs(if n >= 2048 { 30 } else { 8 }));
-        group.bench_with_input(BenchmarkId::new("build", n), &d, |b, d| b.iter(|| Arrangement::from_distinct(d)));
-        let built = Arrangement::from_distinct(&d);
-        group.bench_with_input(BenchmarkId::new("levels", n), &built, |b, a| b.iter(|| levels(a)));
+        // `of` includes merging duplicates, O(n log n) beside the O(n²) walk.
+        group.bench_with_input(BenchmarkId::new("build", n), &set, |b, s| b.iter(|| Arrangement::of(s).unwrap()));
+        let built = Arrangement::of(&set).unwrap();
+        group.bench_with_input(BenchmarkId::new("levels", n), &built, |b, a| b.iter(|| a.levels()));
         drop(built);
         if n <= 2048 {
             group.bench_with_input(BenchmarkId::new("discrepancy-arrangement", n), &set, |b, s| {

@@ -9,7 +9,7 @@ use jaggies::{Point, SampleSet};
 use std::time::Duration;
 
 fn random_set(n: usize, seed: u64) -> SampleSet {
-    SampleSet::new(generate(Kind::Random, n, seed)).unwrap()
+    generate(Kind::Random, n, seed).unwrap()
 }
 
 fn bench(c: &mut Criterion) {

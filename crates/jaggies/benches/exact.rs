@@ -9,16 +9,20 @@ use jaggies::{Evaluator, Point, SampleSet};
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("exact");
-    let sets: Vec<Vec<Point>> = (0..64).map(|s| generate(Kind::Jittered, 16, s)).collect();
+    let sets: Vec<SampleSet> = (0..64).map(|s| generate(Kind::Jittered, 16, s).unwrap()).collect();
     let mut evaluator = Evaluator::new();
-    let results: Vec<_> = sets.iter().map(|s| evaluator.evaluate_points(s)).collect();
+    let results: Vec<_> = sets.iter().map(|s| evaluator.evaluate(s)).collect();
     group.bench_function("exact value, fast path (64 sets)", |b| {
         b.iter(|| results.iter().map(|d| d.exact().to_f64()).sum::<f64>())
     });
     let tiny: Vec<_> = (0..64)
         .map(|s| {
-            let points: Vec<Point> =
-                generate(Kind::Jittered, 16, s).into_iter().map(|p| Point::new(p.x * 1e-310, p.y)).collect();
+            let points: Vec<Point> = generate(Kind::Jittered, 16, s)
+                .unwrap()
+                .points()
+                .iter()
+                .map(|p| Point::new(p.x * 1e-310, p.y))
+                .collect();
             evaluator.evaluate(&SampleSet::new(points).unwrap())
         })
         .collect();
@@ -26,7 +30,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| tiny.iter().map(|d| d.exact().to_f64()).sum::<f64>())
     });
     group.bench_function("whole evaluation, n = 16 (64 sets)", |b| {
-        b.iter(|| sets.iter().map(|s| evaluator.evaluate_points(s).value).sum::<f64>())
+        b.iter(|| sets.iter().map(|s| evaluator.evaluate(s).value).sum::<f64>())
     });
     group.finish();
 }

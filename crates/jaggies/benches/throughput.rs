@@ -11,7 +11,7 @@ fn bench(c: &mut Criterion) {
     let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let mut group = c.benchmark_group("throughput");
     for n in [16usize, 64] {
-        let sets: Vec<SampleSet> = (0..256).map(|s| SampleSet::new(generate(Kind::Jittered, n, s)).unwrap()).collect();
+        let sets: Vec<SampleSet> = (0..256).map(|s| generate(Kind::Jittered, n, s).unwrap()).collect();
         group.throughput(Throughput::Elements(sets.len() as u64));
         group.bench_with_input(BenchmarkId::new("evaluator", n), &sets, |b, sets| {
             let mut evaluator = Evaluator::new();

@@ -2,6 +2,7 @@
 //! minimum of several rounds each), for profiling and quick ratios:
 //! `cargo run --release --example profile_angular -- N ROUNDS`.
 use jaggies::discrepancy::{angular, brute};
+use jaggies::sampling::rng::Rng;
 use jaggies::{Point, SampleSet};
 use std::time::Instant;
 
@@ -9,12 +10,8 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let n: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(256);
     let rounds: usize = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(5);
-    let mut s = 7u64;
-    let mut next = move || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let set = SampleSet::new((0..n).map(|_| Point::new(next(), next())).collect()).unwrap();
+    let mut rng = Rng::new(7);
+    let set = SampleSet::new((0..n).map(|_| Point::new(rng.unit(), rng.unit())).collect()).unwrap();
     // The minimum over individually timed calls: robust to interference on a shared machine.
     let min_time = |f: &dyn Fn() -> f64, calls: usize| {
         let mut best = f64::MAX;

@@ -6,14 +6,14 @@ use std::time::Instant;
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(16);
-    let sets: Vec<_> = (0..1000).map(|s| generate(Kind::Jittered, n, s)).collect();
+    let sets: Vec<_> = (0..1000).map(|s| generate(Kind::Jittered, n, s).unwrap()).collect();
     let mut evaluator = Evaluator::new();
     let mut best = f64::MAX;
     for _ in 0..5 {
         let start = Instant::now();
         let mut total = 0.0;
         for set in &sets {
-            total += evaluator.evaluate_points(set).value;
+            total += evaluator.evaluate(set).value;
         }
         best = best.min(start.elapsed().as_secs_f64());
         std::hint::black_box(total);

@@ -1,4 +1,4 @@
-//! The point–line duality of the seed material.
+//! The point–line duality of the course material the project follows.
 //!
 //! `p = (px, py)` ↦ the line `p*: y = px·x − py`; the line `l: y = m·x + b` ↦ the point
 //! `l* = (m, −b)`. It is an involution (`(p*)* = p`) and preserves order: **`p` lies above `l` iff `l*`
@@ -15,7 +15,9 @@ use crate::predicates::Point;
 /// A non-vertical line `y = slope·x + intercept`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Line {
+    /// `m` in `y = m·x + b`.
     pub slope: f64,
+    /// `b` in `y = m·x + b`.
     pub intercept: f64,
 }
 

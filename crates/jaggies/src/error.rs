@@ -16,18 +16,25 @@ pub enum Error {
     /// The text is not a sample set; the error names the line.
     Parse(ParseError),
     /// An argument is outside its range, by name (`candidates`, `n`, ...).
-    InvalidArgument { name: &'static str, message: String },
+    InvalidArgument {
+        /// The argument's name.
+        name: &'static str,
+        /// What is wrong with it.
+        message: String,
+    },
     /// The computation needs more memory than it may use.
     TooLarge(TooLarge),
     /// Its [`crate::progress::Progress`] asked the computation to stop.
     Cancelled,
+    /// The system refused a resource the computation needs (threads), not the caller's doing.
+    System(String),
 }
 
 impl Error {
     /// Whether the error is the input's or the caller's doing (bad input, a refused size), rather
-    /// than a cancellation.
+    /// than a cancellation or the system's failure.
     pub fn is_input(&self) -> bool {
-        !matches!(self, Error::Cancelled)
+        !matches!(self, Error::Cancelled | Error::System(_))
     }
 }
 
@@ -39,6 +46,7 @@ impl fmt::Display for Error {
             Error::InvalidArgument { name, message } => write!(f, "{name}: {message}"),
             Error::TooLarge(e) => e.fmt(f),
             Error::Cancelled => f.write_str("cancelled"),
+            Error::System(message) => f.write_str(message),
         }
     }
 }

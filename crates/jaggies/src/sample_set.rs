@@ -1,11 +1,21 @@
 //! Sample sets: non-empty multisets of points of the pixel `[0,1]²`, validated on construction, and
-//! their distinct points with multiplicities.
+//! (inside the crate) their distinct points with multiplicities.
 
 use crate::predicates::{lex_key, Point};
 use std::fmt;
 
 /// A non-empty sequence of points, each with finite coordinates in `[0, 1]`. Duplicates are allowed
 /// and count with multiplicity. `-0.0` is stored as `0.0`.
+///
+/// ```
+/// use jaggies::{Point, SampleSet};
+///
+/// let a = SampleSet::new(vec![Point::new(0.5, 0.5), Point::new(0.25, 1.0)]).unwrap();
+/// let b = SampleSet::try_from(&[[0.5, 0.5], [0.25, 1.0]][..]).unwrap();
+/// let c: SampleSet = "0.5 0.5\n0.25 1\n".parse().unwrap();
+/// assert!(a == b && b == c && a.len() == 2);
+/// assert!(SampleSet::try_from(&[[0.5, 1.5]][..]).is_err()); // outside the pixel
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct SampleSet {
     points: Vec<Point>,
@@ -14,9 +24,24 @@ pub struct SampleSet {
 /// Why a list of points is not a sample set.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SampleSetError {
+    /// No points: a sample set has at least one.
     Empty,
-    NotFinite { index: usize, value: f64 },
-    OutOfPixel { index: usize, axis: char, value: f64 },
+    /// A coordinate (of the point at 0-based `index`) is NaN or infinite.
+    NotFinite {
+        /// The point's position in the input, from 0.
+        index: usize,
+        /// The coordinate.
+        value: f64,
+    },
+    /// A coordinate is outside `[0, 1]`.
+    OutOfPixel {
+        /// The point's position in the input, from 0.
+        index: usize,
+        /// `'x'` or `'y'`.
+        axis: char,
+        /// The coordinate.
+        value: f64,
+    },
 }
 
 impl fmt::Display for SampleSetError {
@@ -48,6 +73,7 @@ pub(crate) fn check_coordinate(index: usize, axis: char, value: f64) -> Result<f
 }
 
 impl SampleSet {
+    /// The points as a sample set, or why they are not one.
     pub fn new(points: Vec<Point>) -> Result<SampleSet, SampleSetError> {
         if points.is_empty() {
             return Err(SampleSetError::Empty);
@@ -65,10 +91,12 @@ impl SampleSet {
         SampleSet::new(xy.iter().map(|&[x, y]| Point::new(x, y)).collect())
     }
 
+    /// The points, in the order given.
     pub fn points(&self) -> &[Point] {
         &self.points
     }
 
+    /// The number of points, with multiplicity.
     pub fn len(&self) -> usize {
         self.points.len()
     }
@@ -78,29 +106,78 @@ impl SampleSet {
         false
     }
 
+    /// The number of distinct points (duplicates counted once), which is what the algorithms' cost
+    /// depends on.
+    pub fn distinct_count(&self) -> usize {
+        Distinct::new(&self.points).len()
+    }
+
+    /// The points, given back.
     pub fn into_points(self) -> Vec<Point> {
         self.points
     }
 }
 
+impl TryFrom<Vec<Point>> for SampleSet {
+    type Error = SampleSetError;
+    fn try_from(points: Vec<Point>) -> Result<SampleSet, SampleSetError> {
+        SampleSet::new(points)
+    }
+}
+
+impl TryFrom<&[Point]> for SampleSet {
+    type Error = SampleSetError;
+    fn try_from(points: &[Point]) -> Result<SampleSet, SampleSetError> {
+        SampleSet::new(points.to_vec())
+    }
+}
+
+impl TryFrom<&[[f64; 2]]> for SampleSet {
+    type Error = SampleSetError;
+    fn try_from(xy: &[[f64; 2]]) -> Result<SampleSet, SampleSetError> {
+        SampleSet::from_xy(xy)
+    }
+}
+
+impl TryFrom<Vec<[f64; 2]>> for SampleSet {
+    type Error = SampleSetError;
+    fn try_from(xy: Vec<[f64; 2]>) -> Result<SampleSet, SampleSetError> {
+        SampleSet::from_xy(&xy)
+    }
+}
+
+/// The text format of [`crate::text`]: one point `x y` per line.
+impl std::str::FromStr for SampleSet {
+    type Err = crate::text::ParseError;
+    fn from_str(text: &str) -> Result<SampleSet, crate::text::ParseError> {
+        crate::text::parse_points(text)
+    }
+}
+
+impl AsRef<[Point]> for SampleSet {
+    fn as_ref(&self) -> &[Point] {
+        &self.points
+    }
+}
+
 /// The distinct points of a sample set in lexicographic order, each with its multiplicity.
 #[derive(Clone, Debug, Default)]
-pub struct Distinct {
-    pub points: Vec<Point>,
-    pub weights: Vec<u32>,
+pub(crate) struct Distinct {
+    pub(crate) points: Vec<Point>,
+    pub(crate) weights: Vec<u32>,
     /// Total multiplicity: the `n` of the sample set.
-    pub n: u32,
+    pub(crate) n: u32,
 }
 
 impl Distinct {
-    pub fn new(points: &[Point]) -> Distinct {
+    pub(crate) fn new(points: &[Point]) -> Distinct {
         let mut distinct = Distinct { points: Vec::with_capacity(points.len()), weights: Vec::new(), n: 0 };
         distinct.refill(points);
         distinct
     }
 
     /// Makes `self` the distinct points of `points`, reusing its buffers.
-    pub fn refill(&mut self, points: &[Point]) {
+    pub(crate) fn refill(&mut self, points: &[Point]) {
         self.points.clear();
         self.points.extend_from_slice(points);
         // Integer keys order pixel points lexicographically (sample sets hold no -0.0).
@@ -121,11 +198,7 @@ impl Distinct {
         self.n = points.len() as u32;
     }
 
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.points.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.points.is_empty()
     }
 }

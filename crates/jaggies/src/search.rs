@@ -2,12 +2,12 @@
 //!
 //! # Design note
 //!
-//! *Best of K* ([`best_of`]). The seed's plan: draw `K` sets of a kind, measure each exactly, keep
+//! *Best of K* ([`BestOf`]). The course material's plan: draw `K` sets of a kind, measure each exactly, keep
 //! the best. Candidate `k` is generated from `hash(seed, k)`, so it does not depend on which thread
 //! makes it; candidates are evaluated in parallel, one [`Evaluator`] per thread, and the minimum is
 //! taken with ties to the lowest `k`. The same seed gives the same result whatever the threads.
 //!
-//! *The optimiser* ([`optimize`]). Simulated annealing on the exact discrepancy, with moves aimed at
+//! *The optimiser* ([`Optimize`]). Simulated annealing on the exact discrepancy, with moves aimed at
 //! the witness: the discrepancy is the gap of one worst half-plane `h`, and it shrinks only if that
 //! gap does, so most moves take a sample point on `h`'s boundary line (a point that defines the
 //! witness) or near it, and push it across the line the way that closes the gap: out of `h` when `h`
@@ -18,21 +18,88 @@
 //! threads), each restarting from its best set when it stalls; the best set over all chains wins.
 //! Every evaluation is exact, and the budget counts them all.
 //!
+//! *Progress and cancellation.* Both report one unit per exact evaluation and stop within one
+//! evaluation (per thread) when their progress asks.
+//!
 //! *Complexity.* `O(E · n² log n)` for `E` evaluations: a search is the discrepancy's inner loop.
 
-use crate::discrepancy::{Discrepancy, Evaluator, Side};
+use crate::discrepancy::{Discrepancy, Evaluator};
+use crate::error::Error;
 use crate::predicates::{orient2d, Point, Sign};
+use crate::progress::Progress;
+use crate::sample_set::SampleSet;
 use crate::sampling::rng::{hash, Rng};
-use crate::sampling::{generate, Kind};
+use crate::sampling::{check_points, generate_points, Kind};
 use rayon::prelude::*;
 
 /// A chosen set with its exact discrepancy.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Found {
+    /// The set.
     pub points: Vec<Point>,
+    /// Its exact discrepancy (a fresh evaluation of exactly these points).
     pub discrepancy: Discrepancy,
     /// Exact evaluations spent.
     pub evaluations: usize,
+}
+
+/// The best of `candidates` sets of `kind` with `n` points, by exact discrepancy.
+///
+/// ```
+/// use jaggies::sampling::Kind;
+/// use jaggies::{progress::Quiet, search::BestOf};
+///
+/// let found = BestOf { kind: Kind::Jittered, n: 16, candidates: 200, seed: 1, threads: None }.run(&Quiet).unwrap();
+/// let typical = jaggies::discrepancy(&jaggies::sampling::generate(Kind::Jittered, 16, 0).unwrap());
+/// assert!(found.discrepancy.value < typical.value);
+/// assert_eq!(found.evaluations, 200);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BestOf {
+    /// The pattern to draw candidates from.
+    pub kind: Kind,
+    /// Points per set.
+    pub n: usize,
+    /// Candidate sets, each evaluated exactly (at least 1).
+    pub candidates: usize,
+    /// Seed of the candidates (candidate `k` is drawn with [`candidate_seed`]).
+    pub seed: u64,
+    /// Threads: `None` for the current pool. The result never depends on it.
+    pub threads: Option<usize>,
+}
+
+impl BestOf {
+    /// Draws and evaluates the candidates, reporting each to `progress`.
+    pub fn run(&self, progress: &dyn Progress) -> Result<Found, Error> {
+        check_points(self.n)?;
+        if self.candidates == 0 {
+            return Err(Error::InvalidArgument { name: "candidates", message: "at least one candidate".into() });
+        }
+        let (kind, n, seed) = (self.kind, self.n, self.seed);
+        let best = crate::parallel::with_threads(self.threads, || {
+            (0..self.candidates)
+                .into_par_iter()
+                .map_init(
+                    || (Evaluator::new(), Vec::new()),
+                    |(evaluator, points), k| {
+                        if !progress.advance(1) {
+                            return Err(Error::Cancelled);
+                        }
+                        points.clear();
+                        points.extend(generate_points(kind, n, candidate_seed(seed, k)));
+                        Ok((evaluator.evaluate_valid(points).value, k))
+                    },
+                )
+                .try_reduce(
+                    || (f64::INFINITY, usize::MAX),
+                    |a, b| Ok(if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a }),
+                )
+        })??;
+        let points = generate_points(kind, n, candidate_seed(seed, best.1));
+        let discrepancy = Evaluator::new().evaluate_valid(&points);
+        debug_assert_eq!(discrepancy.value, best.0);
+        Ok(Found { points, discrepancy, evaluations: self.candidates })
+    }
 }
 
 /// The seed of candidate `k` of a search with `seed`.
@@ -40,47 +107,55 @@ pub fn candidate_seed(seed: u64, k: usize) -> u64 {
     hash(seed, &[k as u64])
 }
 
-/// The best of `candidates` sets of `kind`, by exact discrepancy. `progress` is told of each
-/// evaluation (from any thread).
-pub fn best_of(kind: Kind, n: usize, candidates: usize, seed: u64, progress: &(dyn Fn(usize) + Sync)) -> Found {
-    assert!(candidates >= 1 && n >= 1);
-    let (value, k) = (0..candidates)
-        .into_par_iter()
-        .map_init(Evaluator::new, |evaluator, k| {
-            let points = generate(kind, n, candidate_seed(seed, k));
-            let value = evaluator.evaluate_points(&points).value;
-            progress(1);
-            (value, k)
-        })
-        .reduce(|| (f64::INFINITY, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a });
-    let points = generate(kind, n, candidate_seed(seed, k));
-    let discrepancy = Evaluator::new().evaluate_points(&points);
-    debug_assert_eq!(discrepancy.value, value);
-    Found { points, discrepancy, evaluations: candidates }
-}
-
-/// Independent annealing chains of [`optimize`].
+/// Independent annealing chains of [`Optimize`].
 pub const CHAINS: usize = 4;
 
-/// Improves `start` by simulated annealing on the exact discrepancy (see the note), spending
-/// `evaluations` exact evaluations in all. `start` must be a valid sample set (points of `[0, 1]²`);
-/// the points stay in the pixel.
-pub fn optimize(start: &[Point], evaluations: usize, seed: u64, progress: &(dyn Fn(usize) + Sync)) -> Found {
-    assert!(!start.is_empty());
-    let chains = CHAINS.min(evaluations.max(1));
-    let budgets: Vec<usize> =
-        (0..chains).map(|c| evaluations / chains + usize::from(c < evaluations % chains)).collect();
-    let results: Vec<Found> = (0..chains)
-        .into_par_iter()
-        .map(|c| anneal(start, budgets[c], hash(seed, &[0x0a11ea1, c as u64]), progress))
-        .collect();
-    let spent = results.iter().map(|f| f.evaluations).sum();
-    let mut best = results
-        .into_iter()
-        .reduce(|a, b| if b.discrepancy.value < a.discrepancy.value { b } else { a })
-        .expect("at least one chain");
-    best.evaluations = spent;
-    best
+/// Improves a set by simulated annealing on its exact discrepancy (see the design note), spending
+/// `evaluations` exact evaluations in all; the points stay in the pixel.
+///
+/// ```
+/// use jaggies::sampling::{generate, Kind};
+/// use jaggies::{progress::Quiet, search::Optimize};
+///
+/// let start = generate(Kind::Random, 12, 3).unwrap();
+/// let found = Optimize { evaluations: 400, seed: 7, threads: None }.run(&start, &Quiet).unwrap();
+/// assert!(found.discrepancy.value < jaggies::discrepancy(&start).value);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Optimize {
+    /// Exact evaluations to spend (at least 1).
+    pub evaluations: usize,
+    /// Seed of the chains' random moves.
+    pub seed: u64,
+    /// Threads: `None` for the current pool. The result never depends on it.
+    pub threads: Option<usize>,
+}
+
+impl Optimize {
+    /// Optimises from `start`, reporting each evaluation to `progress`.
+    pub fn run(&self, start: &SampleSet, progress: &dyn Progress) -> Result<Found, Error> {
+        if self.evaluations == 0 {
+            return Err(Error::InvalidArgument { name: "evaluations", message: "at least one evaluation".into() });
+        }
+        let start = start.points();
+        let (evaluations, seed) = (self.evaluations, self.seed);
+        let chains = CHAINS.min(evaluations);
+        let budgets: Vec<usize> =
+            (0..chains).map(|c| evaluations / chains + usize::from(c < evaluations % chains)).collect();
+        let results: Vec<Found> = crate::parallel::with_threads(self.threads, || {
+            (0..chains)
+                .into_par_iter()
+                .map(|c| anneal(start, budgets[c], hash(seed, &[0x0a11ea1, c as u64]), progress))
+                .collect::<Result<Vec<Found>, Error>>()
+        })??;
+        let spent = results.iter().map(|f| f.evaluations).sum();
+        let mut best = results
+            .into_iter()
+            .reduce(|a, b| if b.discrepancy.value < a.discrepancy.value { b } else { a })
+            .expect("at least one chain");
+        best.evaluations = spent;
+        Ok(best)
+    }
 }
 
 /// Indices of the sample points on the witness's line, and the direction (unit normal) that moves a
@@ -100,11 +175,8 @@ fn witness_moves(points: &[Point], d: &Discrepancy) -> (Vec<usize>, Option<(f64,
     }
     // Too many points in h (count/n > area): move them out of h; too few: move them in.
     let excess = w.count as f64 / d.n as f64 > w.area;
-    let into_h = match w.side {
-        Side::Left => left,
-        Side::Right => (-left.0, -left.1),
-    };
-    let direction = if excess { (-into_h.0, -into_h.1) } else { into_h };
+    // The witness is the half-plane left of its directed line.
+    let direction = if excess { (-left.0, -left.1) } else { left };
     (on_line, Some(direction))
 }
 
@@ -120,14 +192,16 @@ fn reflect(v: f64) -> f64 {
     v.clamp(0.0, 1.0) + 0.0
 }
 
-fn anneal(start: &[Point], budget: usize, seed: u64, progress: &(dyn Fn(usize) + Sync)) -> Found {
+fn anneal(start: &[Point], budget: usize, seed: u64, progress: &dyn Progress) -> Result<Found, Error> {
     let mut rng = Rng::new(seed);
     let mut evaluator = Evaluator::new();
     let n = start.len();
     let mut current = start.to_vec();
-    let mut current_d = evaluator.evaluate_points(&current);
+    let mut current_d = evaluator.evaluate_valid(&current);
     let mut spent = 1;
-    progress(1);
+    if !progress.advance(1) {
+        return Err(Error::Cancelled);
+    }
     let mut best = (current.clone(), current_d);
     // Steps and temperatures in units of the grid spacing and of the discrepancy scale.
     let spacing = 1.0 / (n as f64).sqrt();
@@ -159,9 +233,11 @@ fn anneal(start: &[Point], budget: usize, seed: u64, progress: &(dyn Fn(usize) +
                 reflect(p.y + step * (2.0 * rng.unit() - 1.0)),
             );
         }
-        let d = evaluator.evaluate_points(&candidate);
+        let d = evaluator.evaluate_valid(&candidate);
         spent += 1;
-        progress(1);
+        if !progress.advance(1) {
+            return Err(Error::Cancelled);
+        }
         let delta = d.value - current_d.value;
         if delta <= 0.0 || rng.unit() < (-delta / temperature).exp() {
             std::mem::swap(&mut current, &mut candidate);
@@ -180,46 +256,58 @@ fn anneal(start: &[Point], budget: usize, seed: u64, progress: &(dyn Fn(usize) +
             }
         }
     }
-    Found { points: best.0, discrepancy: best.1, evaluations: spent }
+    Ok(Found { points: best.0, discrepancy: best.1, evaluations: spent })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::discrepancy::brute;
-    use crate::SampleSet;
+    use crate::progress::Quiet;
+    use crate::sampling::generate;
 
     #[test]
     fn best_of_is_the_minimum_over_the_candidates_and_independent_of_threads() {
-        let quiet = |_: usize| {};
-        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-        let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
-        let a = one.install(|| best_of(Kind::Jittered, 9, 40, 5, &quiet));
-        let b = two.install(|| best_of(Kind::Jittered, 9, 40, 5, &quiet));
-        assert_eq!(a, b);
+        let search = |threads| BestOf { kind: Kind::Jittered, n: 9, candidates: 40, seed: 5, threads: Some(threads) };
+        let a = search(1).run(&Quiet).unwrap();
+        assert_eq!(a, search(2).run(&Quiet).unwrap());
+        assert_eq!(a, search(3).run(&Quiet).unwrap());
         // Against an independent evaluation of every candidate by the brute-force oracle.
-        let values: Vec<f64> = (0..40)
-            .map(|k| {
-                brute::discrepancy(&SampleSet::new(generate(Kind::Jittered, 9, candidate_seed(5, k))).unwrap()).value
-            })
-            .collect();
-        let min = values.iter().cloned().fold(f64::INFINITY, f64::min);
+        let min = (0..40)
+            .map(|k| brute::discrepancy(&generate(Kind::Jittered, 9, candidate_seed(5, k)).unwrap()).value)
+            .fold(f64::INFINITY, f64::min);
         assert_eq!(a.discrepancy.value, min);
+        assert_eq!(brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap()), a.discrepancy);
+    }
+
+    #[test]
+    fn bad_arguments_and_cancellation_are_errors() {
+        let search = BestOf { kind: Kind::Grid, n: 16, candidates: 0, seed: 0, threads: None };
+        assert!(matches!(search.run(&Quiet), Err(Error::InvalidArgument { name: "candidates", .. })));
+        assert!(matches!(
+            BestOf { n: 0, candidates: 1, ..search }.run(&Quiet),
+            Err(Error::InvalidArgument { name: "n", .. })
+        ));
+        let stop = |_: u64| false;
+        assert_eq!(BestOf { candidates: 100, ..search }.run(&stop), Err(Error::Cancelled));
+        let start = generate(Kind::Random, 8, 0).unwrap();
+        assert_eq!(Optimize { evaluations: 100, seed: 0, threads: None }.run(&start, &stop), Err(Error::Cancelled));
+        assert!(Optimize { evaluations: 0, seed: 0, threads: None }.run(&start, &Quiet).is_err());
     }
 
     #[test]
     fn optimize_keeps_points_finite_when_the_witness_points_nearly_coincide() {
         // Moved points to NaN (the witness line's normal had length 0 for points 1e-170 apart) and
         // then panicked on an index out of bounds. Points on x = 1 and y = 1 are valid starts.
-        let quiet = |_: usize| {};
-        let start = vec![
+        let start = SampleSet::new(vec![
             Point::new(1e-170, 1e-170),
             Point::new(2e-170, 3e-170),
             Point::new(1.0, 0.5),
             Point::new(0.5, 1.0),
             Point::new(1.0, 1.0),
-        ];
-        let found = optimize(&start, 300, 1, &quiet);
+        ])
+        .unwrap();
+        let found = Optimize { evaluations: 300, seed: 1, threads: None }.run(&start, &Quiet).unwrap();
         let set = SampleSet::new(found.points.clone()).expect("a valid sample set");
         assert_eq!(brute::discrepancy(&set), found.discrepancy);
     }
@@ -242,18 +330,22 @@ mod tests {
     }
 
     #[test]
-    fn optimize_never_returns_worse_than_its_start_and_is_independent_of_threads() {
-        let quiet = |_: usize| {};
-        let start = generate(Kind::Random, 12, 3);
-        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
-        let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
-        let a = one.install(|| optimize(&start, 400, 7, &quiet));
-        let b = two.install(|| optimize(&start, 400, 7, &quiet));
-        assert_eq!(a, b);
+    fn optimize_improves_on_its_start_by_an_independent_count_whatever_the_threads() {
+        let start = generate(Kind::Random, 12, 3).unwrap();
+        let optimize =
+            |threads| Optimize { evaluations: 400, seed: 7, threads: Some(threads) }.run(&start, &Quiet).unwrap();
+        let a = optimize(1);
+        assert_eq!(a, optimize(2));
         assert_eq!(a.evaluations, 400);
-        let start_value = brute::discrepancy(&SampleSet::new(start).unwrap()).value;
-        let checked = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap());
-        assert_eq!(checked, a.discrepancy, "the reported result is the brute force's, bit for bit");
-        assert!(checked.value <= start_value);
+        // The brute-force oracle, not the optimiser's own evaluator, judges the improvement.
+        let before = brute::discrepancy(&start);
+        let after = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap());
+        assert_eq!(after, a.discrepancy, "the reported result is the brute force's, bit for bit");
+        assert!(
+            after.value < 0.8 * before.value,
+            "{} should be well below the random start's {}",
+            after.value,
+            before.value
+        );
     }
 }

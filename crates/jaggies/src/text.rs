@@ -15,7 +15,9 @@ use std::fmt;
 /// A reading error, with the 1-based line it was found on (`None`: the input as a whole).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParseError {
+    /// The 1-based line, or `None` for the input as a whole (no points at all).
     pub line: Option<usize>,
+    /// What is wrong.
     pub message: String,
 }
 

@@ -5,10 +5,10 @@
 mod common;
 
 use common::*;
-use jaggies::arrangement::{levels::levels, Arrangement, Counts, VertexKind};
+use jaggies::arrangement::{Arrangement, Counts, VertexKind};
 use jaggies::dual::{dual_line, dual_point, Line};
+use jaggies::internals::{distinct, empty_arrangement, insert_line};
 use jaggies::predicates::{orient2d, Sign};
-use jaggies::sample_set::Distinct;
 use jaggies::Point;
 use num_traits::Zero;
 use std::collections::BTreeSet;
@@ -17,8 +17,8 @@ use std::collections::BTreeSet;
 /// the definition: vertices are distinct crossing points, each line is cut into (its distinct
 /// crossing points + 1) edges, and F = E − V + 1 (Euler's relation for an arrangement of lines).
 fn expected_counts(points: &[Point]) -> Counts {
-    let d = Distinct::new(points);
-    let qs: Vec<(Q, Q)> = d.points.iter().map(|&p| qp(p)).collect();
+    let (distinct_points, _) = distinct(points);
+    let qs: Vec<(Q, Q)> = distinct_points.iter().map(|&p| qp(p)).collect();
     let crossing = |i: usize, j: usize| -> Option<(Q, Q)> {
         let ((px, py), (qx, qy)) = (&qs[i], &qs[j]);
         if px == qx {
@@ -47,11 +47,11 @@ fn expected_counts(points: &[Point]) -> Counts {
 }
 
 fn build_validated(points: &[Point], order: &[usize]) -> Arrangement {
-    let d = Distinct::new(points);
-    let mut a = Arrangement::with_capacity(0, 0, 0, 0);
+    let (points, weights) = distinct(points);
+    let mut a = empty_arrangement();
     for &k in order {
-        a.insert(d.points[k], d.weights[k]);
-        a.validate().unwrap_or_else(|e| panic!("after inserting line {k} of {:?}: {e}", d.points));
+        insert_line(&mut a, points[k], weights[k]);
+        a.validate().unwrap_or_else(|e| panic!("after inserting line {k} of {points:?}: {e}"));
     }
     a
 }
@@ -65,7 +65,7 @@ fn general_position_counts() {
     let mut rng = Rng::new(0xa11a_0001);
     for n in 1..=30 {
         let points = generate(&mut rng, Family::Random, n);
-        let a = Arrangement::from_distinct(&Distinct::new(&points));
+        let a = Arrangement::of(&set(&points)).unwrap();
         a.validate().unwrap();
         let c = a.counts();
         assert_eq!(c, Counts { lines: n, vertices: n * (n - 1) / 2, edges: n * n, faces: n * (n - 1) / 2 + n + 1 });
@@ -76,7 +76,7 @@ fn general_position_counts() {
 fn parallel_lines_counts() {
     for n in 1..=12 {
         let points: Vec<Point> = (0..n).map(|i| Point::new(0.25, i as f64 / n as f64)).collect();
-        let a = Arrangement::from_distinct(&Distinct::new(&points));
+        let a = Arrangement::of(&set(&points)).unwrap();
         a.validate().unwrap();
         assert_eq!(a.counts(), Counts { lines: n, vertices: 0, edges: n, faces: n + 1 });
     }
@@ -112,9 +112,8 @@ fn degenerate_counts_match_an_exact_count() {
         }
     }
     for (name, points) in &cases {
-        let d = Distinct::new(points);
         // Insertion in the default (slope) order, and in a shuffled order, validated after each line.
-        let mut order: Vec<usize> = (0..d.len()).collect();
+        let mut order: Vec<usize> = (0..distinct(points).0.len()).collect();
         let sorted = build_validated(points, &order);
         for i in (1..order.len()).rev() {
             order.swap(i, rng.below(i as u64 + 1) as usize);
@@ -123,7 +122,7 @@ fn degenerate_counts_match_an_exact_count() {
         let expected = expected_counts(points);
         assert_eq!(sorted.counts(), expected, "{name}");
         assert_eq!(shuffled.counts(), expected, "{name} (shuffled insertion)");
-        assert_eq!(Arrangement::from_distinct(&d).counts(), expected, "{name}");
+        assert_eq!(Arrangement::of(&set(points)).unwrap().counts(), expected, "{name}");
     }
 }
 
@@ -131,11 +130,8 @@ fn degenerate_counts_match_an_exact_count() {
 fn a_grid_has_vertices_where_k_lines_meet() {
     // In the dual of a k × k grid, the crossing of the main diagonal's points has k lines.
     for k in 3..=6 {
-        let a = Arrangement::from_distinct(&Distinct::new(&grid(k)));
-        let most = (0..a.dcel().vertex_count())
-            .map(|v| a.dcel().around(jaggies::arrangement::VertexId(v as u32)).count() / 2)
-            .max()
-            .unwrap();
+        let a = Arrangement::of(&set(&grid(k))).unwrap();
+        let most = a.dcel().vertices().map(|v| a.dcel().around(v).count() / 2).max().unwrap();
         assert_eq!(most, k, "grid {k}");
     }
 }
@@ -155,7 +151,7 @@ fn zone_walks_stay_within_a_constant_times_the_lines_so_far() {
     collinear.extend(generate(&mut rng, Family::Random, 100));
     inputs.push(("collinear 300".into(), collinear));
     for (name, points) in &inputs {
-        let a = Arrangement::from_distinct(&Distinct::new(points));
+        let a = Arrangement::of(&set(points)).unwrap();
         let worst =
             a.zone_visits().iter().enumerate().skip(1).map(|(i, &visits)| visits as f64 / i as f64).fold(0.0, f64::max);
         println!("{name}: at most {worst:.2} visited half-edges per line already inserted");
@@ -170,11 +166,10 @@ fn levels_match_direct_counts() {
         let family = FAMILIES[case % FAMILIES.len()];
         let n = 1 + rng.below(30) as usize;
         let points = generate(&mut rng, family, n);
-        let d = Distinct::new(&points);
-        let a = Arrangement::from_distinct(&d);
-        let l = levels(&a);
-        for (v, kind) in a.vertex_kinds().iter().enumerate() {
-            if let VertexKind::Crossing(i, j) = *kind {
+        let a = Arrangement::of(&set(&points)).unwrap();
+        let l = a.levels();
+        for v in a.crossings() {
+            if let VertexKind::Crossing(i, j) = a.vertex_kind(v) {
                 let (p, q) = (a.lines()[i as usize], a.lines()[j as usize]);
                 let (left, right) = if p.x < q.x { (p, q) } else { (q, p) };
                 let (mut below, mut on) = (0, 0);
@@ -185,7 +180,7 @@ fn levels_match_direct_counts() {
                         Sign::Positive => {}
                     }
                 }
-                assert_eq!((l.level(v), l.on(v)), (below, on), "case {case} ({family:?}): vertex {v}");
+                assert_eq!((l.level(v), l.on(v)), (below, on), "case {case} ({family:?}): vertex {v:?}");
             }
         }
     }
@@ -216,6 +211,6 @@ fn refuses_arrangements_over_the_memory_limit() {
     assert!(refused.to_string().contains("angular"), "{refused}");
     assert!(jaggies::discrepancy::arrangement::discrepancy(&set, needed).is_ok());
     // The estimate is an upper bound of what is held.
-    let a = Arrangement::from_distinct(&Distinct::new(&points));
+    let a = Arrangement::of(&set).unwrap();
     assert!(a.heap_bytes() <= needed, "{} > {needed}", a.heap_bytes());
 }

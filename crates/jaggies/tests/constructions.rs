@@ -6,7 +6,8 @@
 mod common;
 
 use common::*;
-use jaggies::construct::{area_left_of, area_left_of_chord, areas_left_of_lines_through_interior, Edge};
+use jaggies::construct::area_left_of;
+use jaggies::internals::{area_left_of_chord, areas_left_of_lines_through_interior, direction_is_regular, Edge};
 use jaggies::Point;
 use num_traits::ToPrimitive;
 use std::cmp::Ordering;
@@ -133,7 +134,7 @@ fn the_sweeps_chord_and_the_vector_formula_are_within_their_bounds() {
         };
         let (from, to) = if (c.x, c.y) < (other.x, other.y) { (c, other) } else { (other, c) };
         // Both formulas take regular directions only (the others go to the clipping).
-        if !jaggies::construct::direction_is_regular(u.0, u.1) {
+        if !direction_is_regular(u.0, u.1) {
             continue;
         }
         let (forward, backward) = exits(c, u);

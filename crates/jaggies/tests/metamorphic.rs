@@ -7,7 +7,7 @@
 mod common;
 
 use common::*;
-use jaggies::discrepancy::{discrepancy, Algorithm};
+use jaggies::discrepancy::Algorithm;
 use jaggies::text::format_points;
 use jaggies::Point;
 
@@ -37,10 +37,10 @@ fn symmetries_of_the_square_leave_the_value_unchanged() {
         let n = 1 + rng.below(40) as usize;
         let points: Vec<Point> = generate(&mut rng, family, n).into_iter().map(snap).collect();
         for algorithm in Algorithm::ALL {
-            let reference = discrepancy(&set(&points), algorithm).expect("within the memory limit");
+            let reference = by(&set(&points), algorithm);
             for (name, f) in SYMMETRIES {
                 let image: Vec<Point> = points.iter().map(|&p| f(p)).collect();
-                let d = discrepancy(&set(&image), algorithm).expect("within the memory limit");
+                let d = by(&set(&image), algorithm);
                 assert_eq!(
                     exact_of(&d),
                     exact_of(&reference),
@@ -65,8 +65,8 @@ fn permutations_leave_the_result_bit_for_bit_unchanged() {
             shuffled.swap(i, rng.below(i as u64 + 1) as usize);
         }
         for algorithm in Algorithm::ALL {
-            let a = discrepancy(&set(&points), algorithm).expect("within the memory limit");
-            let b = discrepancy(&set(&shuffled), algorithm).expect("within the memory limit");
+            let a = by(&set(&points), algorithm);
+            let b = by(&set(&shuffled), algorithm);
             // The algorithms work on the sorted distinct points, so even the witness is the same.
             assert_eq!(a, b, "case {case} ({family:?}) by {algorithm}");
         }
@@ -85,8 +85,8 @@ fn replicating_every_point_leaves_the_value_unchanged() {
         let k = 2 + rng.below(3) as usize;
         let replicated: Vec<Point> = points.iter().flat_map(|&p| std::iter::repeat_n(p, k)).collect();
         for algorithm in Algorithm::ALL {
-            let a = discrepancy(&set(&points), algorithm).expect("within the memory limit");
-            let b = discrepancy(&set(&replicated), algorithm).expect("within the memory limit");
+            let a = by(&set(&points), algorithm);
+            let b = by(&set(&replicated), algorithm);
             assert_eq!(exact_of(&a), exact_of(&b), "case {case} ({family:?}) by {algorithm} with {k} copies");
             // The same half-plane, with every count multiplied by k.
             assert_eq!((a.witness.through, a.witness.closed), (b.witness.through, b.witness.closed));

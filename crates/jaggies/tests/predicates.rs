@@ -6,6 +6,7 @@
 mod common;
 
 use common::*;
+use jaggies::internals::*;
 use jaggies::predicates::*;
 use num_traits::Signed;
 use std::cmp::Ordering;

@@ -9,7 +9,7 @@
 mod common;
 
 use common::*;
-use jaggies::discrepancy::{brute, discrepancy, Algorithm, Discrepancy};
+use jaggies::discrepancy::{brute, Algorithm, Discrepancy};
 use jaggies::text::format_points;
 use jaggies::{Evaluator, Point};
 use std::cmp::Ordering;
@@ -19,7 +19,7 @@ fn every_path(points: &[Point], evaluator: &mut Evaluator) -> Vec<(&'static str,
     let s = set(points);
     let mut results = vec![("brute", brute::discrepancy(&s))];
     for algorithm in [Algorithm::Angular, Algorithm::Arrangement] {
-        results.push((algorithm.name(), discrepancy(&s, algorithm).expect("within the memory limit")));
+        results.push((algorithm.name(), by(&s, algorithm)));
     }
     results.push(("evaluator", evaluator.evaluate(&s)));
     results

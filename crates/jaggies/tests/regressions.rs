@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use jaggies::discrepancy::{angular, arrangement, brute, Discrepancy};
 use jaggies::sampling::{generate, Kind};
-use jaggies::{Evaluator, Point, SampleSet};
+use jaggies::{Evaluator, Point};
 
 fn points(xy: &[(f64, f64)]) -> Vec<Point> {
     xy.iter().map(|&(x, y)| Point::new(x, y)).collect()
@@ -36,7 +36,7 @@ fn the_100_by_100_grid_gives_the_rounding_of_its_exact_value() {
     // Printed 0.0050000000000001155: float noise of 1.2e-16. The grid's coordinates are the doubles
     // fl((j + 1/2)/100), so its exact discrepancy is 1/200 plus the largest rounding error of a row
     // coordinate, 281474976710659/56294995342131200 = 0.005 + 5.3e-17, and that is what is reported.
-    let s = SampleSet::new(generate(Kind::Grid, 10_000, 0)).unwrap();
+    let s = generate(Kind::Grid, 10_000, 0).unwrap();
     let d = angular::discrepancy(&s);
     assert_eq!(d.exact().to_string(), "281474976710659/56294995342131200");
     assert_eq!(d.value, 0.005000000000000053);
@@ -46,7 +46,7 @@ fn the_100_by_100_grid_gives_the_rounding_of_its_exact_value() {
 
 #[test]
 fn an_8_by_8_grid_matches_the_rational_oracle_on_every_path() {
-    let d = every_path(&generate(Kind::Grid, 64, 0));
+    let d = every_path(generate(Kind::Grid, 64, 0).unwrap().points());
     assert_eq!(d.value, 0.0625);
 }
 
@@ -95,7 +95,7 @@ fn an_interior_point_1e_310_above_the_bottom_edge() {
 #[test]
 fn angular_arrangement_and_the_evaluator_agree_on_1000_random_points() {
     // They differed in the 15th digit.
-    let s = SampleSet::new(generate(Kind::Random, 1000, 7)).unwrap();
+    let s = generate(Kind::Random, 1000, 7).unwrap();
     let a = angular::discrepancy(&s);
     assert_eq!(arrangement::discrepancy(&s, 1 << 30).unwrap(), a);
     assert_eq!(Evaluator::new().evaluate(&s), a);

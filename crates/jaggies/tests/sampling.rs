@@ -1,8 +1,13 @@
 //! The generators: determinism, range, and the structural properties each kind promises
 //! (stratification, n-rooks, (0,m,2)-nets), and the textbook values of the classic sequences.
 
-use jaggies::sampling::{generate, layout, Kind};
+use jaggies::sampling::{layout, Kind};
 use jaggies::Point;
+
+/// The points of a pattern.
+fn generate(kind: Kind, n: usize, seed: u64) -> Vec<Point> {
+    jaggies::sampling::generate(kind, n, seed).expect("a valid size").into_points()
+}
 
 const SIZES: [usize; 12] = [1, 2, 3, 4, 7, 9, 12, 16, 25, 36, 64, 100];
 

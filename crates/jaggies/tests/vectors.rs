@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use jaggies::discrepancy::{discrepancy, Algorithm};
+use jaggies::discrepancy::Algorithm;
 use jaggies::Evaluator;
 
 #[test]
@@ -22,10 +22,8 @@ fn public_vectors_every_path_exactly() {
             "{}: the file's double is not its rational's",
             v.name
         );
-        let mut results: Vec<(String, jaggies::Discrepancy)> = Algorithm::ALL
-            .into_iter()
-            .map(|a| (a.name().to_string(), discrepancy(&set, a).expect("within the memory limit")))
-            .collect();
+        let mut results: Vec<(String, jaggies::Discrepancy)> =
+            Algorithm::ALL.into_iter().map(|a| (a.name().to_string(), by(&set, a))).collect();
         results.push(("evaluator".into(), evaluator.evaluate(&set)));
         for (name, d) in &results {
             assert_eq!(

@@ -9,7 +9,12 @@ use jaggies_render::scene::{Edge, Scene};
 fn bench(c: &mut Criterion) {
     let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let (width, height, spp) = (320, 240, 16);
-    let settings = Settings { width, height, patterns: PixelPatterns::Same(generate(Kind::Jittered, spp, 0)) };
+    let settings = Settings {
+        width,
+        height,
+        patterns: PixelPatterns::Same(generate(Kind::Jittered, spp, 0).unwrap().into_points()),
+        threads: None,
+    };
     let mut group = c.benchmark_group("render");
     group.sample_size(10);
     group.throughput(Throughput::Elements((width * height * spp) as u64));
@@ -17,7 +22,7 @@ fn bench(c: &mut Criterion) {
         [("halfplane", Scene::halfplane(Edge::default_for(width, height))), ("spheres", Scene::spheres())]
     {
         group.bench_with_input(BenchmarkId::new("one-thread", name), &scene, |b, scene| {
-            one_thread.install(|| b.iter(|| render(scene, &settings, &|_| {})))
+            one_thread.install(|| b.iter(|| render(scene, &settings, &jaggies::Quiet).unwrap()))
         });
     }
     group.finish();

@@ -8,11 +8,28 @@ use crate::math::{Ray, Vec3};
 /// A pinhole perspective or an orthographic camera.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Camera {
-    /// Looks from `eye` at `target`, `up` roughly up, `fov_y` degrees of vertical field of view.
-    Perspective { eye: Vec3, target: Vec3, up: Vec3, fov_y: f64 },
-    /// Parallel rays along `eye → target`; the image spans `height` world units vertically (and
-    /// `height · width/height_pixels` horizontally), centred on `eye`.
-    Orthographic { eye: Vec3, target: Vec3, up: Vec3, height: f64 },
+    /// A pinhole at `eye`.
+    Perspective {
+        /// Where the rays start.
+        eye: Vec3,
+        /// The point at the image's centre.
+        target: Vec3,
+        /// Roughly up: the image's vertical is its part orthogonal to the view.
+        up: Vec3,
+        /// Vertical field of view in degrees.
+        fov_y: f64,
+    },
+    /// Parallel rays along `eye → target`, centred on `eye`.
+    Orthographic {
+        /// The image's centre, where the central ray starts.
+        eye: Vec3,
+        /// A point the central ray passes through.
+        target: Vec3,
+        /// Roughly up: the image's vertical is its part orthogonal to the view.
+        up: Vec3,
+        /// World units the image spans vertically (horizontally, `height · width/height_pixels`).
+        height: f64,
+    },
     /// Orthographic in pixel units: the ray through image point `(x, y)` starts at world `(x, y, −1)`
     /// and runs along `+z`, so world `x, y` on the plane `z = 0` are image coordinates, with no
     /// arithmetic in between (the half-plane scene's analytic reference relies on it).
@@ -36,6 +53,7 @@ pub struct Projection {
 }
 
 impl Camera {
+    /// The camera prepared for a `width × height` image.
     pub fn project(&self, width: usize, height: usize) -> Projection {
         let (eye, target, up, perspective) = match *self {
             Camera::Perspective { eye, target, up, .. } => (eye, target, up, true),

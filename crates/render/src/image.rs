@@ -1,13 +1,14 @@
 //! Images of linear radiance, and their output: 8-bit sRGB PNG, linear float OpenEXR, and enlarged
 //! crops.
 
-use jaggies_raster::{encode_png, Canvas};
-
 /// Linear RGB radiance per pixel, rows from the top.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image {
+    /// Pixels per row.
     pub width: usize,
+    /// Rows.
     pub height: usize,
+    /// `width × height` linear RGB values, row by row from the top.
     pub pixels: Vec<[f32; 3]>,
 }
 
@@ -22,10 +23,12 @@ pub fn linear_to_srgb(v: f32) -> f32 {
 }
 
 impl Image {
+    /// A black image.
     pub fn new(width: usize, height: usize) -> Image {
         Image { width, height, pixels: vec![[0.0; 3]; width * height] }
     }
 
+    /// Pixel `(i, j)`: column `i`, row `j` from the top.
     pub fn get(&self, i: usize, j: usize) -> [f32; 3] {
         self.pixels[j * self.width + i]
     }
@@ -35,12 +38,18 @@ impl Image {
         self.pixels.iter().flat_map(|p| p.map(|v| (linear_to_srgb(v) * 255.0).round() as u8)).collect()
     }
 
-    pub fn to_canvas(&self) -> Canvas {
-        Canvas::from_rgb(self.width, self.height, self.to_srgb8())
-    }
-
+    /// 8-bit sRGB PNG bytes (tagged sRGB).
     pub fn to_png(&self) -> Vec<u8> {
-        encode_png(self.width, self.height, &self.to_srgb8())
+        let mut out = Vec::new();
+        {
+            let mut encoder = png::Encoder::new(&mut out, self.width as u32, self.height as u32);
+            encoder.set_color(png::ColorType::Rgb);
+            encoder.set_depth(png::BitDepth::Eight);
+            encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+            let mut writer = encoder.write_header().expect("writing to memory");
+            writer.write_image_data(&self.to_srgb8()).expect("writing to memory");
+        }
+        out
     }
 
     /// OpenEXR bytes: linear 32-bit float RGB, scanlines, no compression.

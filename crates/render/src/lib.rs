@@ -2,6 +2,7 @@
 //! scenes (built-in and TOML), rendering with any pattern per pixel, image output, and analytic
 //! references. Library only: no command line, no terminal.
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod camera;
 pub mod image;

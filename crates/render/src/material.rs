@@ -6,31 +6,45 @@ use jaggies::predicates::{affine_sign, Sign};
 /// A colour as a function of the surface point.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Texture {
+    /// One colour.
     Solid(Vec3),
     /// Squares of side `size` in the world `x`/`z` (a floor) or `x`/`y` coordinates, alternating.
     Checker {
+        /// The colour of the square at the origin's positive corner.
         a: Vec3,
+        /// The other colour.
         b: Vec3,
+        /// The squares' side in world units.
         size: f64,
+        /// Which two world coordinates the squares tile.
         axes: CheckerAxes,
     },
     /// `inside` where `a·x + b·y ≤ c` (world `x`, `y`), `outside` elsewhere; decided exactly.
     HalfPlane {
+        /// The edge's `x` coefficient.
         a: f64,
+        /// The edge's `y` coefficient.
         b: f64,
+        /// The edge's constant.
         c: f64,
+        /// The colour where `a·x + b·y ≤ c`.
         inside: Vec3,
+        /// The colour elsewhere.
         outside: Vec3,
     },
 }
 
+/// The plane a checkerboard tiles.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CheckerAxes {
+    /// World `x` and `z`: a floor.
     XZ,
+    /// World `x` and `y`: a wall facing the default camera.
     XY,
 }
 
 impl Texture {
+    /// The colour at world point `p`.
     #[inline]
     pub fn at(&self, p: Vec3) -> Vec3 {
         match *self {
@@ -59,6 +73,7 @@ impl Texture {
     }
 }
 
+/// How a surface turns light into colour.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Material {
     /// Its texture's colour, whatever the lighting.
@@ -68,6 +83,7 @@ pub enum Material {
 }
 
 impl Material {
+    /// The surface's colour function.
     pub fn texture(&self) -> &Texture {
         match self {
             Material::Constant(t) | Material::Lambert(t) => t,
@@ -75,10 +91,21 @@ impl Material {
     }
 }
 
+/// A light source.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Light {
-    /// Radiant intensity `intensity` at `position`, falling off as 1/distance².
-    Point { position: Vec3, intensity: Vec3 },
-    /// Irradiance `intensity` from `direction` (pointing from the surface towards the light).
-    Directional { direction: Vec3, intensity: Vec3 },
+    /// A point light, falling off as 1/distance².
+    Point {
+        /// Where it is.
+        position: Vec3,
+        /// Its radiant intensity per colour channel.
+        intensity: Vec3,
+    },
+    /// A light at infinity.
+    Directional {
+        /// From the surface towards the light.
+        direction: Vec3,
+        /// The irradiance it gives a surface facing it, per colour channel.
+        intensity: Vec3,
+    },
 }

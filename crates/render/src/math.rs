@@ -6,8 +6,11 @@ use std::ops::{Add, Mul, Neg, Sub};
 #[derive(Clone, Copy, Debug, PartialEq, Default, serde::Deserialize)]
 #[serde(from = "[f64; 3]")]
 pub struct Vec3 {
+    /// First component (red, for a colour).
     pub x: f64,
+    /// Second component (green).
     pub y: f64,
+    /// Third component (blue).
     pub z: f64,
 }
 
@@ -18,25 +21,32 @@ impl From<[f64; 3]> for Vec3 {
 }
 
 impl Vec3 {
+    /// The origin; black.
     pub const ZERO: Vec3 = Vec3 { x: 0.0, y: 0.0, z: 0.0 };
+    /// White.
     pub const ONE: Vec3 = Vec3 { x: 1.0, y: 1.0, z: 1.0 };
 
+    /// The vector `(x, y, z)`.
     pub const fn new(x: f64, y: f64, z: f64) -> Vec3 {
         Vec3 { x, y, z }
     }
 
+    /// The dot product.
     pub fn dot(self, o: Vec3) -> f64 {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
+    /// The cross product `self × o`.
     pub fn cross(self, o: Vec3) -> Vec3 {
         Vec3::new(self.y * o.z - self.z * o.y, self.z * o.x - self.x * o.z, self.x * o.y - self.y * o.x)
     }
 
+    /// The Euclidean length.
     pub fn length(self) -> f64 {
         self.dot(self).sqrt()
     }
 
+    /// The unit vector along `self` (not finite for the zero vector).
     pub fn normalized(self) -> Vec3 {
         self * (1.0 / self.length())
     }
@@ -46,6 +56,7 @@ impl Vec3 {
         Vec3::new(self.x * o.x, self.y * o.y, self.z * o.z)
     }
 
+    /// The largest component.
     pub fn max_component(self) -> f64 {
         self.x.max(self.y).max(self.z)
     }
@@ -82,11 +93,14 @@ impl Neg for Vec3 {
 /// A ray `origin + t·direction`, `t ≥ 0`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
+    /// Where it starts.
     pub origin: Vec3,
+    /// Which way it goes (not necessarily unit).
     pub direction: Vec3,
 }
 
 impl Ray {
+    /// The point `origin + t·direction`.
     pub fn at(&self, t: f64) -> Vec3 {
         self.origin + self.direction * t
     }

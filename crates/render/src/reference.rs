@@ -8,7 +8,7 @@
 //! area(region ∩ pixel square). Regions here are the projections of polygons and triangles with a
 //! constant solid colour, and the two sides of a half-plane texture on a plane seen by the pixel
 //! camera (the `halfplane` scene). Areas come from clipping (Sutherland–Hodgman against the pixel's
-//! square, or against the half-plane) and the shoelace formula: floating point, within about
+//! square, or against the half-plane) and the shoelace formula (`jaggies::construct::polygon`): floating point, within about
 //! `1e-15` of the exact area. Regions must not overlap in the image (their coverages add up); the
 //! background fills the rest.
 //!
@@ -26,58 +26,38 @@ use crate::material::{Material, Texture};
 use crate::math::Vec3;
 use crate::scene::Scene;
 use crate::shape::Shape;
+use jaggies::construct::{clip_to_halfplane, polygon_area};
+use jaggies::Point;
 
-type Polygon = Vec<(f64, f64)>;
+type Polygon = Vec<Point>;
 
-/// Sutherland–Hodgman: the part of `polygon` where `a·x + b·y ≤ c`.
-fn clip(polygon: &[(f64, f64)], a: f64, b: f64, c: f64) -> Polygon {
-    let mut out = Vec::with_capacity(polygon.len() + 2);
-    for k in 0..polygon.len() {
-        let (p, q) = (polygon[k], polygon[(k + 1) % polygon.len()]);
-        let (fp, fq) = (a * p.0 + b * p.1 - c, a * q.0 + b * q.1 - c);
-        if fp <= 0.0 {
-            out.push(p);
-        }
-        if (fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0) {
-            let t = fp / (fp - fq);
-            out.push((p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1)));
-        }
-    }
-    out
-}
-
-fn area(polygon: &[(f64, f64)]) -> f64 {
-    let mut twice = 0.0;
-    for k in 0..polygon.len() {
-        let (p, q) = (polygon[k], polygon[(k + 1) % polygon.len()]);
-        twice += p.0 * q.1 - q.0 * p.1;
-    }
-    (twice / 2.0).abs()
+fn image_point((x, y): (f64, f64)) -> Point {
+    Point::new(x, y)
 }
 
 fn pixel_square(i: usize, j: usize) -> Polygon {
     let (x, y) = (i as f64, j as f64);
-    vec![(x, y), (x + 1.0, y), (x + 1.0, y + 1.0), (x, y + 1.0)]
+    vec![Point::new(x, y), Point::new(x + 1.0, y), Point::new(x + 1.0, y + 1.0), Point::new(x, y + 1.0)]
 }
 
 /// Area of the polygon (image coordinates) inside pixel `(i, j)`.
-pub fn polygon_coverage(polygon: &[(f64, f64)], i: usize, j: usize) -> f64 {
+pub fn polygon_coverage(polygon: &[Point], i: usize, j: usize) -> f64 {
     let (x, y) = (i as f64, j as f64);
     let mut p = polygon.to_vec();
     for (a, b, c) in [(-1.0, 0.0, -x), (1.0, 0.0, x + 1.0), (0.0, -1.0, -y), (0.0, 1.0, y + 1.0)] {
-        p = clip(&p, a, b, c);
+        p = clip_to_halfplane(&p, a, b, c);
         if p.is_empty() {
             return 0.0;
         }
     }
-    area(&p)
+    polygon_area(&p).abs()
 }
 
 /// Area of `{a·x + b·y ≤ c}` inside pixel `(i, j)`, computed in the pixel's own coordinates (which
 /// keeps the rounding small for large `i`, `j`).
 pub fn halfplane_coverage(a: f64, b: f64, c: f64, i: usize, j: usize) -> f64 {
     let local_c = c - a * i as f64 - b * j as f64;
-    area(&clip(&pixel_square(0, 0), a, b, local_c))
+    polygon_area(&clip_to_halfplane(&pixel_square(0, 0), a, b, local_c)).abs()
 }
 
 /// A region of the image with one colour.
@@ -97,12 +77,14 @@ pub fn analytic(scene: &Scene, width: usize, height: usize) -> Option<Image> {
     for object in &scene.objects {
         let Material::Constant(texture) = &object.material else { return None };
         match (&object.shape, texture) {
-            (Shape::Polygon { vertices, .. }, Texture::Solid(colour)) => {
-                regions.push(Region::Polygon(vertices.iter().map(|&v| projection.to_image(v)).collect(), *colour))
-            }
-            (Shape::Triangle { a, b, c }, Texture::Solid(colour)) => {
-                regions.push(Region::Polygon([*a, *b, *c].iter().map(|&v| projection.to_image(v)).collect(), *colour))
-            }
+            (Shape::Polygon { vertices, .. }, Texture::Solid(colour)) => regions.push(Region::Polygon(
+                vertices.iter().map(|&v| image_point(projection.to_image(v))).collect(),
+                *colour,
+            )),
+            (Shape::Triangle { a, b, c }, Texture::Solid(colour)) => regions.push(Region::Polygon(
+                [*a, *b, *c].iter().map(|&v| image_point(projection.to_image(v))).collect(),
+                *colour,
+            )),
             (Shape::Plane { normal, .. }, Texture::HalfPlane { a, b, c, inside, outside })
                 if matches!(scene.camera, Camera::Pixels) && normal.x == 0.0 && normal.y == 0.0 =>
             {
@@ -139,10 +121,13 @@ pub fn analytic(scene: &Scene, width: usize, height: usize) -> Option<Image> {
 /// Error of an image against a reference, over all pixels and channels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Errors {
+    /// Root mean square error.
     pub rmse: f64,
+    /// Largest absolute error.
     pub max: f64,
 }
 
+/// The error of `image` against `reference` (the same size), over all pixels and channels.
 pub fn errors(image: &Image, reference: &Image) -> Errors {
     assert_eq!((image.width, image.height), (reference.width, reference.height));
     let (mut sum, mut max) = (0.0f64, 0.0f64);
@@ -160,6 +145,8 @@ pub fn errors(image: &Image, reference: &Image) -> Errors {
 /// values), in order along the edge.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EdgeProfile {
+    /// The signed error (image − reference, first channel: the scenes are grey) of each cut pixel,
+    /// along the edge.
     pub errors: Vec<f64>,
     /// Lag-1 correlation of consecutive errors.
     pub lag1_correlation: f64,
@@ -251,13 +238,14 @@ mod tests {
     #[test]
     fn polygon_coverage_is_the_exact_area() {
         // A rectangle covering pixel (2, 3) fully and pixel (3, 3) by a quarter.
-        let rect = vec![(1.5, 2.5), (3.25, 2.5), (3.25, 4.5), (1.5, 4.5)];
+        let p = Point::new;
+        let rect = vec![p(1.5, 2.5), p(3.25, 2.5), p(3.25, 4.5), p(1.5, 4.5)];
         assert_eq!(polygon_coverage(&rect, 2, 3), 1.0);
         assert_eq!(polygon_coverage(&rect, 3, 3), 0.25);
         assert_eq!(polygon_coverage(&rect, 1, 3), 0.5);
         assert_eq!(polygon_coverage(&rect, 5, 5), 0.0);
         // A triangle with a slanted edge: half of pixel (0, 0).
-        let tri = vec![(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)];
+        let tri = vec![p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)];
         assert!((polygon_coverage(&tri, 0, 0) - 0.5).abs() < 1e-15);
         // A slanted edge across a pixel: x ≤ y/2 + 0.25 in pixel (0, 0): area 0.5.
         assert!((halfplane_coverage(1.0, -0.5, 0.25, 0, 0) - 0.5).abs() < 1e-15);
@@ -273,12 +261,11 @@ mod tests {
         let mut reference = Image::new(1, 200);
         let mut periodic = Image::new(1, 200);
         let mut noisy = Image::new(1, 200);
-        let mut s = 12345u64;
+        let mut rng = jaggies::sampling::rng::Rng::new(12345);
         for j in 0..200 {
             reference.pixels[j] = [0.5; 3];
             periodic.pixels[j] = [0.5 + 0.1 * (2.0 * std::f32::consts::PI * j as f32 / 10.0).sin(); 3];
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            noisy.pixels[j] = [0.5 + ((s >> 40) as f32 / (1u64 << 24) as f32 - 0.5) * 0.2; 3];
+            noisy.pixels[j] = [0.5 + (rng.unit() as f32 - 0.5) * 0.2; 3];
         }
         // An edge along y (a = 1, b = 0): position along it is y.
         let p = edge_profile(&periodic, &reference, 1.0, 0.0);

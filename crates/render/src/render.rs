@@ -24,8 +24,10 @@ use crate::math::{Ray, Vec3};
 use crate::scene::Scene;
 use crate::shape::Hit;
 use jaggies::predicates::Point;
+use jaggies::progress::Progress;
 use jaggies::sampling::rng::hash;
-use jaggies::sampling::{generate, Kind};
+use jaggies::sampling::{check_points, generate_into, Kind};
+use jaggies::Error;
 use rayon::prelude::*;
 
 /// Which sample set each pixel uses.
@@ -34,12 +36,29 @@ pub enum PixelPatterns {
     /// One set for every pixel.
     Same(Vec<Point>),
     /// A pool of sets; pixel `(i, j)` takes set `hash(seed, i, j) mod len`.
-    Pool { sets: Vec<Vec<Point>>, seed: u64 },
+    Pool {
+        /// The sets, all of the same size.
+        sets: Vec<Vec<Point>>,
+        /// Seed of the assignment of sets to pixels.
+        seed: u64,
+    },
     /// A fresh set of `kind` per pixel, from the seed `hash(seed, i, j)`.
-    Regenerate { kind: Kind, n: usize, seed: u64 },
+    Regenerate {
+        /// The generator.
+        kind: Kind,
+        /// Points per set.
+        n: usize,
+        /// Seed of the per-pixel seeds.
+        seed: u64,
+    },
     /// One set, transformed per pixel by one of the 8 symmetries of the square chosen by
     /// `hash(seed, i, j)` (which leaves its discrepancy unchanged, up to the rounding of `1 − x`).
-    Symmetries { set: Vec<Point>, seed: u64 },
+    Symmetries {
+        /// The set.
+        set: Vec<Point>,
+        /// Seed of the choice of symmetry per pixel.
+        seed: u64,
+    },
 }
 
 impl PixelPatterns {
@@ -52,7 +71,8 @@ impl PixelPatterns {
                 out.extend_from_slice(&sets[(hash(*seed, &[i as u64, j as u64]) % sets.len() as u64) as usize])
             }
             PixelPatterns::Regenerate { kind, n, seed } => {
-                out.extend(generate(*kind, *n, hash(*seed, &[i as u64, j as u64])))
+                generate_into(*kind, *n, hash(*seed, &[i as u64, j as u64]), out)
+                    .expect("the number of samples was checked when rendering began")
             }
             PixelPatterns::Symmetries { set, seed } => {
                 let s = hash(*seed, &[i as u64, j as u64]) % 8;
@@ -136,36 +156,105 @@ pub fn radiance(scene: &Scene, ray: &Ray) -> Vec3 {
 /// How to render.
 #[derive(Clone, Debug)]
 pub struct Settings {
+    /// Image width in pixels, 1 to [`MAX_SIZE`].
     pub width: usize,
+    /// Image height in pixels, 1 to [`MAX_SIZE`].
     pub height: usize,
+    /// Which samples each pixel uses.
     pub patterns: PixelPatterns,
+    /// Threads to render on (`None`: the current rayon pool). The image does not depend on it.
+    pub threads: Option<usize>,
+}
+
+/// The largest image side.
+pub const MAX_SIZE: usize = 16384;
+/// The most samples per pixel.
+pub const MAX_SAMPLES_PER_PIXEL: usize = 1 << 16;
+
+impl Settings {
+    /// Checks the sizes: each side 1 to [`MAX_SIZE`], 1 to [`MAX_SAMPLES_PER_PIXEL`] samples per
+    /// pixel, and every set of the patterns the same size.
+    pub fn check(&self) -> Result<(), Error> {
+        let spp = self.patterns.samples_per_pixel();
+        check_size(self.width, self.height, spp)?;
+        if let PixelPatterns::Regenerate { n, .. } = self.patterns {
+            check_points(n)?;
+        }
+        if let PixelPatterns::Pool { sets, .. } = &self.patterns {
+            if sets.is_empty() || sets.iter().any(|s| s.len() != spp) {
+                return Err(Error::InvalidArgument {
+                    name: "patterns",
+                    message: "a pool of one or more sets of the same size".into(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Checks an image's size before any work: each side 1 to [`MAX_SIZE`], 1 to
+/// [`MAX_SAMPLES_PER_PIXEL`] samples per pixel ([`Error::InvalidArgument`] otherwise).
+pub fn check_size(width: usize, height: usize, spp: usize) -> Result<(), Error> {
+    let invalid = |name, message: String| Err(Error::InvalidArgument { name, message });
+    if !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
+        return invalid("width and height", format!("1 to {MAX_SIZE} pixels"));
+    }
+    if !(1..=MAX_SAMPLES_PER_PIXEL).contains(&spp) {
+        return invalid("spp", format!("1 to {MAX_SAMPLES_PER_PIXEL} samples per pixel"));
+    }
+    Ok(())
 }
 
 /// Rows per parallel task.
 const TILE_ROWS: usize = 8;
 
-/// Renders the scene; `progress` is told of each finished row (from any thread).
-pub fn render(scene: &Scene, settings: &Settings, progress: &(dyn Fn(usize) + Sync)) -> Image {
+/// Renders the scene, reporting each finished row to `progress` (from any thread) and stopping when
+/// it asks ([`Error::Cancelled`]); [`Error::InvalidArgument`] for settings [`Settings::check`]
+/// refuses. The image does not depend on the number of threads.
+///
+/// ```
+/// use jaggies::sampling::{generate, Kind};
+/// use jaggies_render::render::{render, PixelPatterns, Settings};
+/// use jaggies_render::scene::{Edge, Scene};
+///
+/// let scene = Scene::halfplane(Edge::default_for(64, 48));
+/// let samples = generate(Kind::Jittered, 16, 0).unwrap().into_points();
+/// let settings = Settings { width: 64, height: 48, patterns: PixelPatterns::Same(samples), threads: Some(2) };
+/// let image = render(&scene, &settings, &jaggies::Quiet).unwrap();
+/// assert_eq!(image.pixels.len(), 64 * 48);
+/// ```
+pub fn render(scene: &Scene, settings: &Settings, progress: &dyn Progress) -> Result<Image, Error> {
+    settings.check()?;
+    jaggies::parallel::with_threads(settings.threads, || render_checked(scene, settings, progress))?
+}
+
+fn render_checked(scene: &Scene, settings: &Settings, progress: &dyn Progress) -> Result<Image, Error> {
     let (width, height) = (settings.width, settings.height);
     let projection = scene.camera.project(width, height);
     let mut image = Image::new(width, height);
-    image.pixels.par_chunks_mut(width * TILE_ROWS).enumerate().for_each_init(Vec::new, |samples, (tile, rows)| {
-        for (r, row) in rows.chunks_mut(width).enumerate() {
-            let j = tile * TILE_ROWS + r;
-            for (i, pixel) in row.iter_mut().enumerate() {
-                settings.patterns.samples(i, j, samples);
-                let mut sum = Vec3::ZERO;
-                for s in samples.iter() {
-                    let ray = projection.ray(i as f64 + s.x, j as f64 + s.y);
-                    sum = sum + radiance(scene, &ray);
+    image.pixels.par_chunks_mut(width * TILE_ROWS).enumerate().try_for_each_init(
+        Vec::new,
+        |samples, (tile, rows)| {
+            for (r, row) in rows.chunks_mut(width).enumerate() {
+                let j = tile * TILE_ROWS + r;
+                for (i, pixel) in row.iter_mut().enumerate() {
+                    settings.patterns.samples(i, j, samples);
+                    let mut sum = Vec3::ZERO;
+                    for s in samples.iter() {
+                        let ray = projection.ray(i as f64 + s.x, j as f64 + s.y);
+                        sum = sum + radiance(scene, &ray);
+                    }
+                    let mean = sum * (1.0 / samples.len() as f64);
+                    *pixel = [mean.x as f32, mean.y as f32, mean.z as f32];
                 }
-                let mean = sum * (1.0 / samples.len() as f64);
-                *pixel = [mean.x as f32, mean.y as f32, mean.z as f32];
+                if !progress.advance(1) {
+                    return Err(Error::Cancelled);
+                }
             }
-            progress(1);
-        }
-    });
-    image
+            Ok(())
+        },
+    )?;
+    Ok(image)
 }
 
 #[cfg(test)]

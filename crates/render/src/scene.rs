@@ -41,26 +41,38 @@ use crate::shape::Shape;
 use serde::Deserialize;
 use std::fmt;
 
+/// A shape and what it is made of.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
+    /// Its geometry.
     pub shape: Shape,
+    /// Its surface.
     pub material: Material,
 }
 
+/// Everything a render needs but the samples.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
+    /// Where the rays come from.
     pub camera: Camera,
+    /// What they may hit.
     pub objects: Vec<Object>,
+    /// What lights the Lambertian surfaces.
     pub lights: Vec<Light>,
+    /// The radiance of a ray that hits nothing.
     pub background: Vec3,
+    /// Light every Lambertian surface gets, shadowed or not, as a share of its colour.
     pub ambient: f64,
 }
 
 /// The edge of the half-plane scene: white where `a·x + b·y ≤ c` (pixel units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Edge {
+    /// The `x` coefficient.
     pub a: f64,
+    /// The `y` coefficient.
     pub b: f64,
+    /// The constant.
     pub c: f64,
 }
 
@@ -74,8 +86,11 @@ impl Edge {
     }
 }
 
+/// The built-in scenes' names.
+pub const NAMED: [&str; 3] = ["halfplane", "checkerboard", "spheres"];
+
 impl Scene {
-    /// White (linear 1.0) where `a·x + b·y ≤ c`, black elsewhere, in pixel units: the seed's
+    /// White (linear 1.0) where `a·x + b·y ≤ c`, black elsewhere, in pixel units: the course material's
     /// rendered half-plane.
     pub fn halfplane(edge: Edge) -> Scene {
         Scene {
@@ -156,6 +171,17 @@ impl Scene {
         }
     }
 
+    /// The built-in scene of that name (`halfplane`, with `edge` or the default edge for the image;
+    /// `checkerboard`; `spheres`), or `None`.
+    pub fn named(name: &str, width: usize, height: usize, edge: Option<Edge>) -> Option<Scene> {
+        match name {
+            "halfplane" => Some(Scene::halfplane(edge.unwrap_or_else(|| Edge::default_for(width, height)))),
+            "checkerboard" => Some(Scene::checkerboard()),
+            "spheres" => Some(Scene::spheres()),
+            _ => None,
+        }
+    }
+
     /// A scene from the TOML format (see the module documentation).
     pub fn from_toml(text: &str) -> Result<Scene, SceneError> {
         let file: SceneFile = toml::from_str(text).map_err(|e| SceneError::Syntax(e.to_string()))?;
@@ -169,7 +195,12 @@ pub enum SceneError {
     /// TOML syntax, an unknown key, a missing key or a wrong type (the message has line and column).
     Syntax(String),
     /// A value that does not make a scene, with the field it is in.
-    Invalid { field: String, message: String },
+    Invalid {
+        /// The field, as a dotted path (`objects[2].radius`).
+        field: String,
+        /// What is wrong with it.
+        message: String,
+    },
 }
 
 impl fmt::Display for SceneError {

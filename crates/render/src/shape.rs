@@ -11,31 +11,45 @@ pub const T_MIN_RELATIVE: f64 = 1e-12;
 /// Where a ray meets a shape.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Hit {
+    /// The ray parameter of the hit.
     pub t: f64,
+    /// Where it is.
     pub point: Vec3,
     /// Unit normal, facing the ray's origin.
     pub normal: Vec3,
 }
 
+/// A surface rays can hit.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
+    /// A sphere.
     Sphere {
+        /// Its centre.
         center: Vec3,
+        /// Its radius.
         radius: f64,
     },
-    /// The plane through `point` with normal `normal` (unit).
+    /// An infinite plane.
     Plane {
+        /// A point on it.
         point: Vec3,
+        /// Its unit normal.
         normal: Vec3,
     },
+    /// A triangle.
     Triangle {
+        /// First corner.
         a: Vec3,
+        /// Second corner.
         b: Vec3,
+        /// Third corner.
         c: Vec3,
     },
-    /// A planar simple polygon (vertices in order, at least three, in one plane).
+    /// A planar simple polygon ([`Shape::polygon`] computes the normal).
     Polygon {
+        /// The corners in order, at least three, in one plane.
         vertices: Vec<Vec3>,
+        /// Its unit normal.
         normal: Vec3,
     },
 }
@@ -49,6 +63,7 @@ fn facing(normal: Vec3, ray: &Ray) -> Vec3 {
 }
 
 impl Shape {
+    /// A polygon through `vertices` (in order, in one plane), its normal computed.
     pub fn polygon(vertices: Vec<Vec3>) -> Shape {
         let normal = polygon_normal(&vertices);
         Shape::Polygon { vertices, normal }

@@ -3,7 +3,6 @@
 
 use jaggies::discrepancy::angular;
 use jaggies::sampling::{generate, rng::Rng, Kind};
-use jaggies::SampleSet;
 use jaggies_render::math::{Ray, Vec3};
 use jaggies_render::reference::{analytic, polygon_coverage};
 use jaggies_render::render::{render, PixelPatterns, Settings};
@@ -90,8 +89,9 @@ fn coverage_adds_up_to_the_exact_area_over_all_pixels() {
             }
             (twice / 2.0f64).abs()
         };
+        let points: Vec<jaggies::Point> = shape.iter().map(|&(x, y)| jaggies::Point::new(x, y)).collect();
         let total: f64 =
-            (0..20).flat_map(|j| (0..20).map(move |i| (i, j))).map(|(i, j)| polygon_coverage(&shape, i, j)).sum();
+            (0..20).flat_map(|j| (0..20).map(move |i| (i, j))).map(|(i, j)| polygon_coverage(&points, i, j)).sum();
         assert!((total - exact).abs() < 1e-11, "case {case}: {total} vs {exact}");
     }
 }
@@ -109,15 +109,17 @@ fn every_pixel_error_is_at_most_the_patterns_discrepancy() {
         [Kind::Grid, Kind::Random, Kind::Jittered, Kind::Sobol, Kind::Cmj, Kind::Poisson].into_iter().enumerate()
     {
         for n in [4, 9, 16, 25] {
-            let pattern = generate(kind, n, case as u64 * 31 + n as u64);
-            let d = angular::discrepancy(&SampleSet::new(pattern.clone()).unwrap()).value;
+            let set = generate(kind, n, case as u64 * 31 + n as u64).unwrap();
+            let d = angular::discrepancy(&set).value;
+            let pattern = set.into_points();
             for _ in 0..3 {
                 let angle = rng.unit() * std::f64::consts::PI;
                 let (a, b) = (angle.cos(), angle.sin());
                 let c = a * rng.unit() * width as f64 + b * rng.unit() * height as f64;
                 let scene = Scene::halfplane(Edge { a, b, c });
-                let settings = Settings { width, height, patterns: PixelPatterns::Same(pattern.clone()) };
-                let image = render(&scene, &settings, &|_| {});
+                let settings =
+                    Settings { width, height, patterns: PixelPatterns::Same(pattern.clone()), threads: None };
+                let image = render(&scene, &settings, &jaggies::Quiet).unwrap();
                 let reference = analytic(&scene, width, height).unwrap();
                 for (p, r) in image.pixels.iter().zip(&reference.pixels) {
                     // The image is stored as f32: allow its rounding (2^-24 of values at most 1).
@@ -135,8 +137,13 @@ fn every_pixel_error_is_at_most_the_patterns_discrepancy() {
 fn the_analytic_reference_is_the_limit_of_many_samples() {
     // An independent check of the reference: 1024 jittered samples per pixel converge to it.
     let scene = Scene::halfplane(Edge::default_for(24, 16));
-    let dense = Settings { width: 24, height: 16, patterns: PixelPatterns::Same(generate(Kind::Grid, 1024, 0)) };
-    let image = render(&scene, &dense, &|_| {});
+    let dense = Settings {
+        width: 24,
+        height: 16,
+        patterns: PixelPatterns::Same(generate(Kind::Grid, 1024, 0).unwrap().into_points()),
+        threads: None,
+    };
+    let image = render(&scene, &dense, &jaggies::Quiet).unwrap();
     let reference = analytic(&scene, 24, 16).unwrap();
     let max = jaggies_render::reference::errors(&image, &reference).max;
     assert!(max <= 1.0 / 64.0, "{max}"); // the grid's bound 1/(2·32)
@@ -209,13 +216,17 @@ fn the_example_scene_file_in_the_repository_loads() {
 
 #[test]
 fn images_do_not_depend_on_the_threads_and_shadows_are_dark() {
-    let settings =
-        Settings { width: 48, height: 32, patterns: PixelPatterns::Regenerate { kind: Kind::Jittered, n: 4, seed: 3 } };
+    let settings = Settings {
+        width: 48,
+        height: 32,
+        patterns: PixelPatterns::Regenerate { kind: Kind::Jittered, n: 4, seed: 3 },
+        threads: None,
+    };
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
     let scene = Scene::spheres();
-    let a = one.install(|| render(&scene, &settings, &|_| {}));
-    let b = two.install(|| render(&scene, &settings, &|_| {}));
+    let a = one.install(|| render(&scene, &settings, &jaggies::Quiet).unwrap());
+    let b = two.install(|| render(&scene, &settings, &jaggies::Quiet).unwrap());
     assert_eq!(a, b);
     // The floor at (−0.675, 0, −0.91) is in the shadow of the sphere at (−1.1, 0.6, 0), r = 0.6: the
     // segment to the light at (−2.5, 4.5, 3) passes 0.31 from its centre (worked by hand), and the

@@ -1,12 +1,11 @@
 //! `jaggies arrangement`: the dual arrangement of a sample set, its counts and levels.
 
 use crate::error::{input, Result};
-use crate::figures::arrangement::arrangement_svg;
 use crate::input::read_sample_set;
 use crate::output::{parse_bytes, peak_rss_bytes, print, print_json, OutputFile};
 use crate::progress;
-use jaggies::arrangement::{levels::levels, Arrangement};
-use jaggies::sample_set::Distinct;
+use jaggies::arrangement::Arrangement;
+use jaggies_studies::figures::arrangement::arrangement_svg;
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -33,7 +32,7 @@ const MAX_DRAWN_CROSSINGS: usize = 200_000;
 
 pub fn run(args: &Args) -> Result<()> {
     let set = read_sample_set(args.file.as_deref())?;
-    let d = Distinct::new(set.points());
+    let lines = set.distinct_count();
     // Everything that can be refused is refused before the work: the picture's name and size (at
     // most m(m − 1)/2 crossings), and the memory.
     let svg = match &args.svg {
@@ -41,26 +40,25 @@ pub fn run(args: &Args) -> Result<()> {
             if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")) {
                 return Err(input(format!("{}: the picture is SVG; its name must end in .svg", path.display())));
             }
-            let bound = d.len() * d.len().saturating_sub(1) / 2;
+            let bound = lines * lines.saturating_sub(1) / 2;
             if bound > MAX_DRAWN_CROSSINGS {
                 return Err(input(format!(
                     "{}: {} points may make {bound} crossings, too many to draw (at most {MAX_DRAWN_CROSSINGS}, about 630 points); \
                      leave out --svg for the counts",
                     path.display(),
-                    d.len()
+                    lines
                 )));
             }
             Some(OutputFile::prepare(path)?)
         }
         None => None,
     };
-    Arrangement::check_memory(d.len(), args.memory_limit).map_err(|e| input(e.to_string()))?;
     let start = Instant::now();
-    let bar = progress::bar(d.len() as u64, "building the arrangement");
-    let arrangement = Arrangement::from_distinct_with_progress(&d, &bar)?;
+    let bar = progress::bar(lines as u64, "building the arrangement");
+    let arrangement = Arrangement::build(&set, args.memory_limit, &bar)?;
     bar.finish_and_clear();
     let built = start.elapsed().as_secs_f64();
-    let levels = levels(&arrangement);
+    let levels = arrangement.levels();
     let seconds = start.elapsed().as_secs_f64();
     let counts = arrangement.counts();
     let (max_level, level_sum) = levels.statistics(&arrangement);

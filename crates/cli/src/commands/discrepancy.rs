@@ -1,10 +1,10 @@
 //! `jaggies discrepancy`: the exact half-plane discrepancy of a sample set.
 
 use crate::input::read_sample_set;
-use crate::output::{parse_bytes, print_json, println, witness_json};
+use crate::output::{parse_bytes, print_json, println};
 use crate::{error::Result, progress};
 use clap::builder::TypedValueParser as _;
-use jaggies::discrepancy::{angular, arrangement, brute, Algorithm};
+use jaggies::{discrepancy_with, Algorithm, Options};
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -28,7 +28,7 @@ pub struct Args {
 
 /// The algorithm names, listed in `--help`.
 pub fn algorithm_parser() -> impl clap::builder::TypedValueParser<Value = Algorithm> {
-    clap::builder::PossibleValuesParser::new(Algorithm::ALL.map(|a| a.name()))
+    clap::builder::PossibleValuesParser::new(Algorithm::NAMES)
         .map(|s| s.parse::<Algorithm>().expect("one of the possible values"))
 }
 
@@ -61,35 +61,23 @@ pub fn run(args: &Args) -> Result<()> {
         );
     }
     let start = Instant::now();
-    let d = match args.algorithm {
-        Algorithm::Brute => brute::discrepancy(&set),
-        Algorithm::Angular if n >= PROGRESS_FROM => {
-            let bar = progress::bar(n as u64, &format!("sweeping {n} points"));
-            let d = angular::discrepancy_with_progress(&set, &bar)?;
-            bar.finish_and_clear();
-            d
-        }
-        Algorithm::Angular => angular::discrepancy(&set),
-        Algorithm::Arrangement => {
-            let bar = progress::bar(
-                jaggies::sample_set::Distinct::new(set.points()).len() as u64,
-                "building the arrangement",
-            );
-            let d = arrangement::discrepancy_with_progress(&set, args.memory_limit, &bar)?;
-            bar.finish_and_clear();
-            d
-        }
+    let options = Options { algorithm: args.algorithm, memory_limit: args.memory_limit, threads: None };
+    // Long runs show a bar: the arrangement always (it is O(n²) memory), a sweep from 20,000 points.
+    let long = args.algorithm == Algorithm::Arrangement || (args.algorithm == Algorithm::Angular && n >= PROGRESS_FROM);
+    let d = if long {
+        let bar = progress::bar(n as u64, &format!("{} on {n} points", args.algorithm));
+        let d = discrepancy_with(&set, &options, &bar)?;
+        bar.finish_and_clear();
+        d
+    } else {
+        discrepancy_with(&set, &options, &jaggies::Quiet)?
     };
     let seconds = start.elapsed().as_secs_f64();
     if args.json {
-        print_json(&json!({
-            "n": d.n,
-            "discrepancy": d.value,
-            "exact": d.exact().to_string(),
-            "algorithm": args.algorithm.name(),
-            "witness": witness_json(&d),
-            "seconds": seconds,
-        }))
+        let mut object = serde_json::to_value(d).expect("a discrepancy serialises");
+        object["algorithm"] = json!(args.algorithm.name());
+        object["seconds"] = json!(seconds);
+        print_json(&object)
     } else {
         // The shortest text that reads back to the same double.
         println(&d.value.to_string())

@@ -1,11 +1,11 @@
-//! `jaggies plot`: a pattern in the pixel with its worst half-plane, as PNG or SVG.
+//! `jaggies plot`: a pattern in the pixel with its worst half-plane, as PNG or SVG (the studies
+//! crate's figure).
 
 use crate::error::{input, Result};
-use crate::figures::{painter::Painter, pattern, svg::Svg};
 use crate::input::read_sample_set;
 use crate::output::OutputFile;
-use jaggies::discrepancy::angular;
-use jaggies_raster::{Canvas, Rgb};
+use jaggies_studies::figures::painter::{draw_figure, Format};
+use jaggies_studies::figures::pattern;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args, Debug)]
@@ -23,45 +23,23 @@ pub struct Args {
     pub title: Option<String>,
 }
 
-/// Renders a figure drawn through [`Painter`] to the format `path`'s extension names.
-pub fn render(path: &Path, width: f64, height: f64, draw: impl Fn(&mut dyn Painter)) -> Result<Vec<u8>> {
-    match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
-        Some("svg") => {
-            let mut svg = Svg::new(width, height);
-            draw(&mut svg);
-            Ok(svg.finish().into_bytes())
-        }
-        Some("png") => {
-            let mut canvas = Canvas::new(width as usize, height as usize, Rgb::WHITE);
-            draw(&mut canvas);
-            Ok(canvas.to_png())
-        }
-        _ => Err(input(format!("{}: the picture's name must end in .png or .svg", path.display()))),
-    }
-}
-
-/// Checks that a picture's name ends in `.png` or `.svg`.
-pub fn check_picture_name(path: &Path) -> Result<()> {
-    match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
-        Some("png") | Some("svg") => Ok(()),
-        _ => Err(input(format!("{}: the picture's name must end in .png or .svg", path.display()))),
-    }
+/// The picture's format from its name: `.png` or `.svg`.
+pub fn picture_format(path: &Path) -> Result<Format> {
+    Format::of_path(path)
+        .ok_or_else(|| input(format!("{}: the picture's name must end in .png or .svg", path.display())))
 }
 
 pub fn run(args: &Args) -> Result<()> {
     let set = read_sample_set(Some(&args.file))?;
-    check_picture_name(&args.out)?;
+    let format = picture_format(&args.out)?;
     let out = OutputFile::prepare(&args.out)?;
-    let d = angular::discrepancy(&set);
+    let d = jaggies::discrepancy(&set);
     let title = args.title.clone().unwrap_or_else(|| {
-        format!(
-            "{} ({} points)",
-            args.file.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default(),
-            set.len()
-        )
+        let name = args.file.file_name().map(|f| f.to_string_lossy().to_string()).unwrap_or_default();
+        format!("{name} ({} points)", set.len())
     });
-    let bytes = render(&args.out, pattern::WIDTH, pattern::HEIGHT, |p| {
+    let bytes = draw_figure(format, pattern::WIDTH, pattern::HEIGHT, |p| {
         pattern::draw(p, set.points(), &d, args.strata, &title)
-    })?;
+    });
     out.write(&bytes)
 }

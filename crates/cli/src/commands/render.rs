@@ -1,26 +1,23 @@
 //! `jaggies render`: render a scene with any sample pattern.
 
-use crate::args::{parse_kind, SeedArg};
+use crate::args::{parse_kind, ImageArgs, SeedArg};
 use crate::error::{input, Result};
 use crate::input::read_sample_set;
 use crate::output::{print_json, println, OutputFile};
 use crate::progress;
-use jaggies::discrepancy::angular;
-use jaggies::predicates::Point;
-use jaggies::sampling::{generate, Kind};
-use jaggies::search::{best_of, optimize};
-use jaggies::SampleSet;
+use jaggies::sampling::Kind;
 use jaggies_render::image::Image;
 use jaggies_render::reference::{analytic, errors};
-use jaggies_render::render::{render, PixelPatterns, Settings};
-use jaggies_render::scene::{Edge, Scene};
+use jaggies_render::render::{render, Settings};
+use jaggies_render::scene::{Edge, Scene, NAMED};
+use jaggies_studies::patterns::{PatternSpec, PerPixel, Sampling};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// How each pixel's samples are chosen.
+/// How each pixel's samples are chosen (the studies crate's [`PerPixel`], for clap).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum PerPixel {
+pub enum PerPixelArg {
     /// The same set in every pixel (shows the pattern's structured error).
     Same,
     /// A pool of sets, assigned by a hash of the pixel.
@@ -29,144 +26,67 @@ pub enum PerPixel {
     Scramble,
 }
 
-/// Which samples: a generator, the best of K, an optimised set, or a file.
+impl From<PerPixelArg> for PerPixel {
+    fn from(a: PerPixelArg) -> PerPixel {
+        match a {
+            PerPixelArg::Same => PerPixel::Same,
+            PerPixelArg::Pool => PerPixel::Pool,
+            PerPixelArg::Scramble => PerPixel::Scramble,
+        }
+    }
+}
+
+/// A pattern as given on the command line: a generator's name, `best`, `optimised`, or otherwise a
+/// file of samples (`file:` may prefix a path that is also a pattern's name).
 #[derive(Clone, Debug, PartialEq)]
-pub enum PatternSpec {
+pub enum PatternArg {
+    /// A generator.
     Kind(Kind),
+    /// The best of K jittered sets.
     Best,
+    /// An optimised set.
     Optimised,
+    /// A file of samples.
     File(PathBuf),
 }
 
-/// A pattern: a generator's name, `best`, `optimised`, or otherwise a file of samples (`file:` may
-/// prefix a path that is also a pattern's name).
-pub fn parse_pattern(s: &str) -> std::result::Result<PatternSpec, String> {
+pub fn parse_pattern(s: &str) -> std::result::Result<PatternArg, String> {
     match s {
-        "best" => Ok(PatternSpec::Best),
-        "optimised" | "optimized" => Ok(PatternSpec::Optimised),
+        "best" => Ok(PatternArg::Best),
+        "optimised" | "optimized" => Ok(PatternArg::Optimised),
         _ => {
             if let Some(path) = s.strip_prefix("file:") {
-                return Ok(PatternSpec::File(PathBuf::from(path)));
+                return Ok(PatternArg::File(PathBuf::from(path)));
             }
             match parse_kind(s) {
-                Ok(kind) => Ok(PatternSpec::Kind(kind)),
+                Ok(kind) => Ok(PatternArg::Kind(kind)),
                 Err(_) if s.is_empty() => Err("a pattern: a generator, best, optimised or a file".into()),
-                Err(_) => Ok(PatternSpec::File(PathBuf::from(s))),
+                Err(_) => Ok(PatternArg::File(PathBuf::from(s))),
             }
         }
     }
 }
 
-/// A resolved pattern: the per-pixel samples, what to call them, and the sets whose exact
-/// discrepancy describes them (one set, a pool, or 64 pixels' sets when re-randomised).
-pub struct Resolved {
-    pub patterns: PixelPatterns,
-    pub label: String,
-    sets: Vec<Vec<Point>>,
-}
-
-impl Resolved {
-    /// The mean exact discrepancy of the sets (computed when asked: for thousands of samples per
-    /// pixel it takes longer than the rays).
-    pub fn discrepancy(&self, progress: &dyn Fn(usize)) -> f64 {
-        self.sets
-            .iter()
-            .map(|set| {
-                let d = angular::discrepancy(&SampleSet::new(set.clone()).expect("generated sets are valid")).value;
-                progress(1);
-                d
-            })
-            .sum::<f64>()
-            / self.sets.len() as f64
-    }
-
-    /// How many sets [`Resolved::discrepancy`] evaluates.
-    pub fn sets_to_evaluate(&self) -> usize {
-        self.sets.len()
-    }
-}
-
-/// Sets in a pool.
-pub const POOL: usize = 16;
-
-/// The fixed set of a non-generator spec (best of K, optimised, a file) for seed `seed`.
-fn fixed_set(spec: &PatternSpec, spp: usize, seed: u64, candidates: usize) -> Result<Vec<Point>> {
-    let quiet = |_: usize| {};
-    match spec {
-        PatternSpec::Best => Ok(best_of(Kind::Jittered, spp, candidates, seed, &quiet).points),
-        PatternSpec::Optimised => Ok(optimize(&generate(Kind::Jittered, spp, seed), candidates, seed, &quiet).points),
-        PatternSpec::File(path) => {
-            let set = read_sample_set(Some(path))?;
-            if set.len() != spp {
-                return Err(input(format!("{}: {} points, but --spp is {spp}", path.display(), set.len())));
-            }
-            Ok(set.into_points())
+/// The pattern for the studies crate (a file is read here, its errors naming it).
+fn pattern_spec(arg: &PatternArg) -> Result<PatternSpec> {
+    Ok(match arg {
+        PatternArg::Kind(k) => PatternSpec::Kind(*k),
+        PatternArg::Best => PatternSpec::Best,
+        PatternArg::Optimised => PatternSpec::Optimised,
+        PatternArg::File(path) => {
+            PatternSpec::Given { points: read_sample_set(Some(path))?.into_points(), name: path.display().to_string() }
         }
-        PatternSpec::Kind(kind) => Ok(generate(*kind, spp, seed)),
-    }
-}
-
-/// Resolves a pattern and a per-pixel mode into samples. Best and optimised sets cost `candidates`
-/// exact evaluations each (a pool of them, `POOL` times that).
-pub fn resolve(spec: &PatternSpec, mode: PerPixel, spp: usize, seed: u64, candidates: usize) -> Result<Resolved> {
-    if matches!(spec, PatternSpec::Best | PatternSpec::Optimised) && candidates == 0 {
-        return Err(input("--candidates: best and optimised patterns need at least one exact evaluation"));
-    }
-    let name = match spec {
-        PatternSpec::Kind(k) => k.name().to_string(),
-        PatternSpec::Best => format!("best of {candidates} jittered"),
-        PatternSpec::Optimised => format!("optimised ({candidates} evaluations)"),
-        PatternSpec::File(p) => p.display().to_string(),
-    };
-    let (patterns, sets, suffix) = match mode {
-        PerPixel::Same => {
-            let set = fixed_set(spec, spp, seed, candidates)?;
-            (PixelPatterns::Same(set.clone()), vec![set], "")
-        }
-        PerPixel::Pool => {
-            if matches!(spec, PatternSpec::File(_)) {
-                return Err(input("--per-pixel pool needs a generator, best or optimised: one file is one set"));
-            }
-            let sets: Vec<Vec<Point>> = (0..POOL as u64)
-                .map(|k| fixed_set(spec, spp, seed.wrapping_add(k), candidates))
-                .collect::<Result<_>>()?;
-            (PixelPatterns::Pool { sets: sets.clone(), seed }, sets, ", pool per pixel")
-        }
-        PerPixel::Scramble => match spec {
-            PatternSpec::Kind(kind) => {
-                let p = PixelPatterns::Regenerate { kind: *kind, n: spp, seed };
-                // The discrepancy varies per pixel: 64 pixels' sets describe it.
-                let sets = (0..64)
-                    .map(|k| {
-                        let mut sample = Vec::new();
-                        p.samples(k * 7 % 61, k * 13 % 59, &mut sample);
-                        sample
-                    })
-                    .collect();
-                (p, sets, ", re-randomised per pixel")
-            }
-            _ => {
-                let set = fixed_set(spec, spp, seed, candidates)?;
-                (PixelPatterns::Symmetries { set: set.clone(), seed }, vec![set], ", a symmetry per pixel")
-            }
-        },
-    };
-    Ok(Resolved { patterns, label: format!("{name}{suffix}"), sets })
+    })
 }
 
 /// The scene named (`halfplane`, `checkerboard`, `spheres`) or read from a TOML file.
 pub fn load_scene(name: &str, width: usize, height: usize, edge: Option<Edge>) -> Result<Scene> {
-    match name {
-        "halfplane" => Ok(Scene::halfplane(edge.unwrap_or_else(|| Edge::default_for(width, height)))),
-        "checkerboard" => Ok(Scene::checkerboard()),
-        "spheres" => Ok(Scene::spheres()),
-        path => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                input(format!("{path}: cannot read ({e}); scenes are halfplane, checkerboard, spheres or a .toml file"))
-            })?;
-            Scene::from_toml(&text).map_err(|e| input(format!("{path}: {e}")))
-        }
+    if let Some(scene) = Scene::named(name, width, height, edge) {
+        return Ok(scene);
     }
+    let text = std::fs::read_to_string(name)
+        .map_err(|e| input(format!("{name}: cannot read ({e}); scenes are {} or a .toml file", NAMED.join(", "))))?;
+    Scene::from_toml(&text).map_err(|e| input(format!("{name}: {e}")))
 }
 
 pub fn parse_edge(s: &str) -> std::result::Result<Edge, String> {
@@ -201,16 +121,14 @@ pub struct Args {
     #[arg(long)]
     pub out: PathBuf,
     #[command(flatten)]
-    pub size: ImageArgs,
-    /// Samples per pixel, 1 to 65536 (default: 16, or the number of points of a pattern file).
-    #[arg(long)]
-    pub spp: Option<usize>,
+    pub image: ImageArgs,
     /// A generator (grid, jittered, ...), best (best of --candidates jittered sets), optimised, or
     /// a file of samples (a path; file:PATH if the path is also a pattern's name).
     #[arg(long, value_parser = parse_pattern, default_value = "jittered")]
-    pub pattern: PatternSpec,
-    #[arg(long, value_enum, default_value_t = PerPixel::Same)]
-    pub per_pixel: PerPixel,
+    pub pattern: PatternArg,
+    /// How each pixel's samples are chosen.
+    #[arg(long, value_enum, default_value_t = PerPixelArg::Same)]
+    pub per_pixel: PerPixelArg,
     #[command(flatten)]
     pub seed: SeedArg,
     /// Exact evaluations for best and optimised patterns (at least 1).
@@ -233,17 +151,6 @@ pub struct Args {
     pub json: bool,
 }
 
-/// The image size, shared by render and demo.
-#[derive(clap::Args, Debug, Clone, Copy)]
-pub struct ImageArgs {
-    /// Image width in pixels, 1 to 16384.
-    #[arg(long, default_value_t = 320)]
-    pub width: usize,
-    /// Image height in pixels, 1 to 16384.
-    #[arg(long, default_value_t = 240)]
-    pub height: usize,
-}
-
 /// Encodes by the extension: PNG or EXR.
 pub fn encode(path: &Path, image: &Image) -> Result<Vec<u8>> {
     match path.extension().and_then(|e| e.to_str()).map(|e| e.to_ascii_lowercase()).as_deref() {
@@ -253,29 +160,20 @@ pub fn encode(path: &Path, image: &Image) -> Result<Vec<u8>> {
     }
 }
 
-pub fn check_size(width: usize, height: usize, spp: usize) -> Result<()> {
-    if width == 0 || height == 0 || width > 16384 || height > 16384 {
-        return Err(input("--width and --height: 1 to 16384 pixels"));
-    }
-    if spp == 0 || spp > 1 << 16 {
-        return Err(input("--spp: 1 to 65536 samples per pixel"));
-    }
-    Ok(())
-}
-
 /// The samples per pixel: as given, or a pattern file's number of points, or 16.
-fn samples_per_pixel(args: &Args) -> Result<usize> {
-    match (args.spp, &args.pattern) {
-        (Some(spp), _) => Ok(spp),
-        (None, PatternSpec::File(path)) => Ok(read_sample_set(Some(path))?.len()),
-        (None, _) => Ok(16),
+fn samples_per_pixel(args: &Args, spec: &PatternSpec) -> usize {
+    match (args.image.spp, spec) {
+        (Some(spp), _) => spp,
+        (None, PatternSpec::Given { points, .. }) => points.len(),
+        (None, _) => ImageArgs::DEFAULT_SPP,
     }
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    let (width, height) = (args.size.width, args.size.height);
-    let spp = samples_per_pixel(args)?;
-    check_size(width, height, spp)?;
+    let (width, height) = (args.image.width, args.image.height);
+    let spec = pattern_spec(&args.pattern)?;
+    let spp = samples_per_pixel(args, &spec);
+    jaggies_render::render::check_size(width, height, spp)?;
     if args.zoom == 0 || args.zoom > 64 {
         return Err(input("--zoom: 1 to 64"));
     }
@@ -291,11 +189,20 @@ pub fn run(args: &Args) -> Result<()> {
     encode(&args.out, &Image::new(1, 1))?;
     let out = OutputFile::prepare(&args.out)?;
     let scene = load_scene(&args.scene, width, height, args.edge)?;
-    let resolved = resolve(&args.pattern, args.per_pixel, spp, args.seed.seed, args.candidates)?;
-    let settings = Settings { width, height, patterns: resolved.patterns.clone() };
+    let sampling = Sampling {
+        pattern: spec,
+        per_pixel: PerPixel::from(args.per_pixel),
+        spp,
+        seed: args.seed.seed,
+        candidates: args.candidates,
+    };
+    let bar = progress::bar(sampling.units().max(1), "choosing the pattern");
+    let resolved = sampling.resolve(&bar)?;
+    bar.finish_and_clear();
+    let settings = Settings { width, height, patterns: resolved.patterns.clone(), threads: None };
     let bar = progress::bar(height as u64, &format!("rendering {}", args.scene));
     let start = Instant::now();
-    let image = render(&scene, &settings, &|rows| bar.inc(rows as u64));
+    let image = render(&scene, &settings, &bar)?;
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let rays = (width * height * spp) as u64;
@@ -308,7 +215,7 @@ pub fn run(args: &Args) -> Result<()> {
     let reference = analytic(&scene, width, height).map(|r| errors(&image, &r));
     if args.json {
         let bar = progress::bar(resolved.sets_to_evaluate() as u64, "the pattern's exact discrepancy");
-        let discrepancy = resolved.discrepancy(&|k| bar.inc(k as u64));
+        let discrepancy = resolved.discrepancy(&bar)?;
         bar.finish_and_clear();
         print_json(&json!({
             "scene": args.scene, "width": width, "height": height, "spp": spp,

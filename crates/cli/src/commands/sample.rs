@@ -28,12 +28,12 @@ pub fn run(args: &Args) -> Result<()> {
     // Large patterns take seconds (a million poisson points: about 26 s): say so.
     let spinner =
         (args.n >= 100_000).then(|| crate::progress::spinner(&format!("generating {} {} points", args.n, args.kind)));
-    let points = generate(args.kind, args.n, args.seed.seed);
+    let points = generate(args.kind, args.n, args.seed.seed)?;
     if let Some(s) = spinner {
         s.finish_and_clear();
     }
     let comment = format!("{} pattern, n = {}, seed = {}", args.kind, args.n, args.seed.seed);
-    let text = format_points(&points, Some(&comment));
+    let text = format_points(points.points(), Some(&comment));
     match out {
         Some(file) => file.write(text.as_bytes()),
         None => print(&text),

@@ -3,11 +3,12 @@
 use crate::args::{check_n, kind_parser, SeedArg};
 use crate::error::{input, Result};
 use crate::input::read_sample_set;
-use crate::output::{points_json, print_json, println, witness_json, OutputFile};
+use crate::output::{print_json, println, OutputFile};
 use crate::progress;
 use jaggies::sampling::{generate, Kind};
-use jaggies::search::{best_of, optimize, Found};
+use jaggies::search::{BestOf, Found, Optimize};
 use jaggies::text::format_points;
+use jaggies::SampleSet;
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -72,15 +73,8 @@ fn report(
         file.write(format_points(&found.points, Some(&comment)).as_bytes())?;
     }
     if run.json {
-        let mut object = json!({
-            "n": found.points.len(),
-            "discrepancy": found.discrepancy.value,
-            "exact": found.discrepancy.exact().to_string(),
-            "evaluations": found.evaluations,
-            "points": points_json(&found.points),
-            "witness": witness_json(&found.discrepancy),
-            "seconds": seconds,
-        });
+        let mut object = serde_json::to_value(found).expect("a result serialises");
+        object["seconds"] = json!(seconds);
         if let (Some(o), Some(e)) = (object.as_object_mut(), extra.as_object()) {
             o.extend(e.clone());
         }
@@ -99,7 +93,7 @@ pub fn run_search(args: &SearchArgs) -> Result<()> {
     let start = Instant::now();
     let bar = progress::bar(args.candidates as u64, &format!("best of {} {} sets", args.candidates, args.kind));
     let seed = args.run.seed.seed;
-    let found = best_of(args.kind, args.n, args.candidates, seed, &|k| bar.inc(k as u64));
+    let found = BestOf { kind: args.kind, n: args.n, candidates: args.candidates, seed, threads: None }.run(&bar)?;
     bar.finish_and_clear();
     let what = format!("best of {} {} sets of {} points, seed {seed}", args.candidates, args.kind, args.n);
     let extra = json!({ "kind": args.kind.name(), "candidates": args.candidates, "seed": seed });
@@ -111,7 +105,7 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
         return Err(input("--evaluations: at least one evaluation"));
     }
     let seed = args.run.seed.seed;
-    let (start_points, origin) = match (&args.start, args.kind) {
+    let (start_points, origin): (SampleSet, String) = match (&args.start, args.kind) {
         (Some(path), _) => {
             let set = read_sample_set(Some(path))?;
             if let Some(n) = args.n {
@@ -119,19 +113,19 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
                     return Err(input(format!("-n {n}, but {} holds {} points", path.display(), set.len())));
                 }
             }
-            (set.into_points(), path.display().to_string())
+            (set, path.display().to_string())
         }
         (None, Some(kind)) => {
             let n = args.n.ok_or_else(|| input("-n is needed with --kind"))?;
             check_n(n)?;
-            (generate(kind, n, seed), format!("{kind}"))
+            (generate(kind, n, seed)?, format!("{kind}"))
         }
         (None, None) => return Err(input("give a start: --start FILE or --kind KIND")),
     };
     let out = args.run.out.as_deref().map(OutputFile::prepare).transpose()?;
     let start = Instant::now();
     let bar = progress::bar(args.evaluations as u64, "optimising");
-    let found = optimize(&start_points, args.evaluations, seed, &|k| bar.inc(k as u64));
+    let found = Optimize { evaluations: args.evaluations, seed, threads: None }.run(&start_points, &bar)?;
     bar.finish_and_clear();
     let what = format!("optimised from {origin} with {} evaluations, seed {seed}", args.evaluations);
     let extra = json!({ "start": origin, "seed": seed });

@@ -12,7 +12,7 @@
 //! end of the edge's line (and counter-clockwise along the frame); splitting an edge keeps forward
 //! halves forward, so that the direction of a half-edge is known from its handle.
 //!
-//! *Operations.* [`Dcel::split_edge`] inserts a vertex into an edge; [`Dcel::split_face`] joins two
+//! *Operations.* `Dcel::split_edge` inserts a vertex into an edge; `Dcel::split_face` joins two
 //! vertices of one face by a new edge, making a new face. Both are `O(1)` but for relabelling the
 //! new face, which walks its boundary. [`Dcel::validate`] checks every invariant, including Euler's
 //! relation, and the tests run it after each mutation on small inputs.
@@ -26,9 +26,10 @@ macro_rules! handle {
     ($(#[$doc:meta])* $name:ident) => {
         $(#[$doc])*
         #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-        pub struct $name(pub u32);
+        pub struct $name(pub(crate) u32);
 
         impl $name {
+            /// The position of the element in the DCEL's arrays (stable: elements are never removed).
             #[inline]
             pub fn index(self) -> usize {
                 self.0 as usize
@@ -56,6 +57,7 @@ handle!(
 
 impl HalfEdgeId {
     #[inline]
+    /// The other half of the same edge, running the other way.
     pub fn twin(self) -> HalfEdgeId {
         HalfEdgeId(self.0 ^ 1)
     }
@@ -67,6 +69,7 @@ impl HalfEdgeId {
     }
 
     #[inline]
+    /// The edge this half belongs to.
     pub fn edge(self) -> EdgeId {
         EdgeId(self.0 >> 1)
     }
@@ -74,6 +77,7 @@ impl HalfEdgeId {
 
 impl EdgeId {
     #[inline]
+    /// The edge's forward half (for line edges, the one pointing towards `x = +∞`).
     pub fn forward(self) -> HalfEdgeId {
         HalfEdgeId(self.0 << 1)
     }
@@ -113,7 +117,10 @@ pub struct Dcel {
 
 /// A violated invariant, found by [`Dcel::validate`].
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Invalid(pub String);
+pub struct Invalid(
+    /// What is wrong.
+    pub String,
+);
 
 impl fmt::Display for Invalid {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -125,25 +132,32 @@ impl fmt::Display for Invalid {
 #[derive(Clone, Copy)]
 pub struct HalfEdgeRef<'a> {
     dcel: &'a Dcel,
+    /// The half-edge.
     pub id: HalfEdgeId,
 }
 
 impl<'a> HalfEdgeRef<'a> {
+    /// The next half-edge around the same face (counter-clockwise).
     pub fn next(self) -> HalfEdgeRef<'a> {
         self.dcel.half_edge(self.dcel.next(self.id))
     }
+    /// The previous half-edge around the same face.
     pub fn prev(self) -> HalfEdgeRef<'a> {
         self.dcel.half_edge(self.dcel.prev(self.id))
     }
+    /// The twin half-edge.
     pub fn twin(self) -> HalfEdgeRef<'a> {
         self.dcel.half_edge(self.id.twin())
     }
+    /// The vertex it leaves.
     pub fn origin(self) -> VertexId {
         self.dcel.origin(self.id)
     }
+    /// The vertex it reaches.
     pub fn destination(self) -> VertexId {
         self.dcel.destination(self.id)
     }
+    /// The face on its left.
     pub fn face(self) -> FaceId {
         self.dcel.face(self.id)
     }
@@ -151,7 +165,7 @@ impl<'a> HalfEdgeRef<'a> {
 
 impl Dcel {
     /// An empty subdivision, with room for the given numbers of elements.
-    pub fn with_capacity(vertices: usize, edges: usize, faces: usize) -> Dcel {
+    pub(crate) fn with_capacity(vertices: usize, edges: usize, faces: usize) -> Dcel {
         Dcel {
             vertex_out: Vec::with_capacity(vertices),
             edges: Vec::with_capacity(edges),
@@ -159,18 +173,37 @@ impl Dcel {
         }
     }
 
+    /// Every vertex.
+    pub fn vertices(&self) -> impl Iterator<Item = VertexId> {
+        (0..self.vertex_out.len() as u32).map(VertexId)
+    }
+
+    /// Every edge.
+    pub fn edges(&self) -> impl Iterator<Item = EdgeId> {
+        (0..self.edges.len() as u32).map(EdgeId)
+    }
+
+    /// Every face.
+    pub fn faces(&self) -> impl Iterator<Item = FaceId> {
+        (0..self.face_edge.len() as u32).map(FaceId)
+    }
+
+    /// The number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.vertex_out.len()
     }
 
+    /// The number of edges (each of two half-edges).
     pub fn edge_count(&self) -> usize {
         self.edges.len()
     }
 
+    /// The number of half-edges.
     pub fn half_edge_count(&self) -> usize {
         2 * self.edges.len()
     }
 
+    /// The number of faces.
     pub fn face_count(&self) -> usize {
         self.face_edge.len()
     }
@@ -209,41 +242,49 @@ impl Dcel {
     }
 
     #[inline]
+    /// A navigable view of a half-edge.
     pub fn half_edge(&self, h: HalfEdgeId) -> HalfEdgeRef<'_> {
         HalfEdgeRef { dcel: self, id: h }
     }
 
     #[inline]
+    /// The vertex `h` leaves.
     pub fn origin(&self, h: HalfEdgeId) -> VertexId {
         self.he(h).origin
     }
 
     #[inline]
+    /// The vertex `h` reaches.
     pub fn destination(&self, h: HalfEdgeId) -> VertexId {
         self.he(h.twin()).origin
     }
 
     #[inline]
+    /// The half-edge after `h` around its face.
     pub fn next(&self, h: HalfEdgeId) -> HalfEdgeId {
         self.he(h).next
     }
 
     #[inline]
+    /// The half-edge before `h` around its face.
     pub fn prev(&self, h: HalfEdgeId) -> HalfEdgeId {
         self.he(h).prev
     }
 
     #[inline]
+    /// The face left of `h`.
     pub fn face(&self, h: HalfEdgeId) -> FaceId {
         self.he(h).face
     }
 
     #[inline]
+    /// A half-edge leaving `v`.
     pub fn outgoing(&self, v: VertexId) -> HalfEdgeId {
         self.vertex_out[v.index()]
     }
 
     #[inline]
+    /// A half-edge of `f`'s boundary.
     pub fn face_edge(&self, f: FaceId) -> HalfEdgeId {
         self.face_edge[f.index()]
     }
@@ -278,7 +319,7 @@ impl Dcel {
         })
     }
 
-    pub fn add_vertex(&mut self) -> VertexId {
+    pub(crate) fn add_vertex(&mut self) -> VertexId {
         self.vertex_out.push(HalfEdgeId(NONE));
         VertexId(self.vertex_out.len() as u32 - 1)
     }
@@ -312,7 +353,7 @@ impl Dcel {
     /// counter-clockwise: `right → left` over the top and `left → right` under the bottom. Faces:
     /// above the line, below it, and outside the circle. Returns `(line edge, upper arc, lower arc)`
     /// as forward half-edges. The arrays get room for `capacity = (vertices, edges, faces)`.
-    pub fn single_chord(capacity: (usize, usize, usize)) -> (Dcel, [HalfEdgeId; 3]) {
+    pub(crate) fn single_chord(capacity: (usize, usize, usize)) -> (Dcel, [HalfEdgeId; 3]) {
         let mut d = Dcel::with_capacity(capacity.0.max(2), capacity.1.max(3), capacity.2.max(3));
         let left = d.add_vertex();
         let right = d.add_vertex();
@@ -347,7 +388,7 @@ impl Dcel {
     /// Splits the edge of `h` at a new vertex `v`: `h = a → b` becomes `a → v, v → b`, and its twin
     /// `b → v, v → a`, each half staying in its face, forward halves staying forward. Returns the
     /// half-edge `v → b` (in `h`'s face); `a → v` is its `prev`.
-    pub fn split_edge(&mut self, h: HalfEdgeId, v: VertexId) -> HalfEdgeId {
+    pub(crate) fn split_edge(&mut self, h: HalfEdgeId, v: VertexId) -> HalfEdgeId {
         // Work on the forward half f = x → y; the new edge takes the part v → y.
         let f = if h.is_forward() { h } else { h.twin() };
         let t = f.twin();
@@ -376,7 +417,7 @@ impl Dcel {
     /// (the backward half of the new edge, `a`, …, `prev(b)`) becomes a new face, and the old face
     /// keeps the side of `b`. Returns the forward half. Costs the length of `a`'s side, which a zone
     /// walk has just traversed (it is in cache).
-    pub fn split_face(&mut self, a: HalfEdgeId, b: HalfEdgeId) -> HalfEdgeId {
+    pub(crate) fn split_face(&mut self, a: HalfEdgeId, b: HalfEdgeId) -> HalfEdgeId {
         debug_assert_eq!(self.face(a), self.face(b), "split_face needs two half-edges of one face");
         debug_assert_ne!(self.origin(a), self.origin(b));
         let (u, w) = (self.origin(a), self.origin(b));

@@ -21,15 +21,15 @@
 //! and the rotation ends at `ℓ`'s continuation.
 //!
 //! *Speed.* The walks are chains of dependent loads through an arrangement far larger than the
-//! caches, so they are bound by memory latency; the walks of [`INTERLEAVED`] lines advance in
+//! caches, so they are bound by memory latency; the walks of `INTERLEAVED` lines advance in
 //! lockstep on one thread so that their cache misses overlap.
 //!
 //! *Complexity.* A crossing of `k` lines is reached by `k` walks, each passing `k` half-edges:
 //! `O(Σ k²)`, which is `O(n²)` for any point set (`Σ k² ≤ 2·(number of point pairs) + Σ k`). Every
-//! walk that reaches a vertex computes the same level; in debug builds [`levels`] checks that they
+//! walk that reaches a vertex computes the same level; in debug builds `levels` checks that they
 //! agree.
 
-use super::{Arrangement, HalfEdgeId, VertexKind};
+use super::{Arrangement, HalfEdgeId, VertexId, VertexKind};
 use crate::predicates::cmp_dual_at_minus_infinity;
 use std::cmp::Ordering;
 
@@ -42,25 +42,37 @@ pub struct Levels {
 }
 
 /// Lines walked at once on one thread.
-pub const INTERLEAVED: usize = 8;
+pub(crate) const INTERLEAVED: usize = 8;
 
 const UNSET: u64 = u64::MAX;
 
 impl Levels {
     /// Bytes for the levels of `vertices` vertices.
-    pub fn bytes_for(vertices: usize) -> usize {
+    pub(crate) fn bytes_for(vertices: usize) -> usize {
         8 * vertices
     }
 
     /// Dual lines strictly above vertex `v` (sample points strictly below its primal line).
     #[inline]
-    pub fn level(&self, v: usize) -> u32 {
+    pub fn level(&self, v: VertexId) -> u32 {
+        self.level_at(v.index())
+    }
+
+    /// [`Levels::level`] by vertex index.
+    #[inline]
+    pub(crate) fn level_at(&self, v: usize) -> u32 {
         self.packed[v] as u32
     }
 
     /// Dual lines through vertex `v` (sample points on its primal line).
     #[inline]
-    pub fn on(&self, v: usize) -> u32 {
+    pub fn on(&self, v: VertexId) -> u32 {
+        self.on_at(v.index())
+    }
+
+    /// [`Levels::on`] by vertex index.
+    #[inline]
+    pub(crate) fn on_at(&self, v: usize) -> u32 {
         (self.packed[v] >> 32) as u32
     }
 
@@ -70,8 +82,8 @@ impl Levels {
         let mut sum = 0u64;
         for (v, kind) in arrangement.vertex_kinds().iter().enumerate() {
             if matches!(kind, VertexKind::Crossing(..)) {
-                max = max.max(self.level(v));
-                sum += self.level(v) as u64;
+                max = max.max(self.level_at(v));
+                sum += self.level_at(v) as u64;
             }
         }
         (max, sum)
@@ -87,7 +99,7 @@ struct Walk {
 }
 
 /// The level of every crossing of the arrangement.
-pub fn levels(arrangement: &Arrangement) -> Levels {
+pub(crate) fn levels(arrangement: &Arrangement) -> Levels {
     let dcel = arrangement.dcel();
     let lines = arrangement.lines();
     let weights = arrangement.multiplicity();

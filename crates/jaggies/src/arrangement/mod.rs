@@ -17,7 +17,7 @@
 //! line exactly when its own line is above that line at the same infinity, so even the frame is
 //! decided by exact comparisons.
 //!
-//! *Construction by zone walking* ([`Arrangement::insert`]). A new line `ℓ` enters through the frame
+//! *Construction by zone walking* (`Arrangement::insert`). A new line `ℓ` enters through the frame
 //! edge between the two ends where the sides change from above `ℓ` to below it. From there it crosses
 //! one face after another: walking the current face counter-clockwise from where `ℓ` entered, the
 //! vertices are below `ℓ` until the first one on `ℓ` (then `ℓ` leaves through that vertex) or above
@@ -29,7 +29,7 @@
 //!
 //! *Complexity.* Inserting the `i`-th line costs its zone: the faces it crosses, whose total size is
 //! `O(i)` by the zone theorem (Chazelle, Guibas and Lee 1985; Edelsbrunner, O'Rourke and Seidel
-//! 1986; the seed proves at most `5i` left-bounding edges). So the arrangement of `n` lines is built
+//! 1986; the course material proves at most `5i` left-bounding edges). So the arrangement of `n` lines is built
 //! in `O(n²)` time, and holds `O(n²)` memory. [`Arrangement::zone_visits`] records the half-edges each
 //! insertion visited, and the tests check the bound.
 //!
@@ -43,12 +43,13 @@
 pub mod dcel;
 pub mod levels;
 
-pub use dcel::{Dcel, EdgeId, FaceId, HalfEdgeId, Invalid, VertexId};
+pub use dcel::{Dcel, EdgeId, FaceId, HalfEdgeId, HalfEdgeRef, Invalid, VertexId};
 
+use crate::error::Error;
 use crate::predicates::{
     cmp_dual_at_minus_infinity, cmp_dual_at_plus_infinity, cmp_f64, dual_line_above_vertex, Point, Sign,
 };
-use crate::sample_set::Distinct;
+use crate::sample_set::{Distinct, SampleSet};
 use std::cmp::Ordering;
 
 /// What a vertex of the arrangement is, by the lines that define it (indices into
@@ -93,16 +94,22 @@ pub struct Arrangement {
 /// pieces included), faces the regions of the plane (unbounded ones included).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Counts {
+    /// Distinct dual lines (distinct sample points).
     pub lines: usize,
+    /// Crossings of dual lines.
     pub vertices: usize,
+    /// Pieces of lines between crossings, the unbounded ones included.
     pub edges: usize,
+    /// Regions of the plane, the unbounded ones included.
     pub faces: usize,
 }
 
 /// A request for an arrangement larger than the memory limit allows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TooLarge {
+    /// Distinct lines the arrangement would have.
     pub lines: usize,
+    /// The memory it would need.
     pub estimated_bytes: usize,
     /// The limit that was exceeded: the caller's, or less if less is available.
     pub limit_bytes: usize,
@@ -138,7 +145,7 @@ fn element_bounds(m: usize) -> (usize, usize, usize) {
 
 impl Arrangement {
     /// The memory an arrangement of `m` distinct lines needs at most, its levels included: the
-    /// capacities [`Arrangement::from_distinct`] reserves, so the estimate is also the peak.
+    /// capacities [`Arrangement::build`] reserves, so the estimate is also the peak.
     pub fn estimated_bytes(m: usize) -> usize {
         let (v, e, f) = element_bounds(m);
         Dcel::bytes_for(v, e, f)
@@ -167,15 +174,43 @@ impl Arrangement {
         Ok(())
     }
 
-    /// The arrangement of the dual lines of `d`'s points, inserted in their (lexicographic) order:
-    /// by increasing slope, so that each line enters at the bottom of the frame.
-    pub fn from_distinct(d: &Distinct) -> Arrangement {
-        Arrangement::from_distinct_with_progress(d, &crate::progress::Quiet).expect("quiet progress never cancels")
+    /// The arrangement of the dual lines of `set`'s distinct points, within
+    /// [`crate::discrepancy::arrangement::DEFAULT_MEMORY_LIMIT`].
+    ///
+    /// ```
+    /// use jaggies::{arrangement::Arrangement, SampleSet};
+    ///
+    /// // Three points in general position: three lines, three crossings.
+    /// let set: SampleSet = "0.2 0.3\n0.5 0.9\n0.8 0.4\n".parse().unwrap();
+    /// let a = Arrangement::of(&set).unwrap();
+    /// assert_eq!((a.counts().lines, a.counts().vertices), (3, 3));
+    /// a.validate().unwrap();
+    /// // Below the line through the first two points lies one point: the third.
+    /// let levels = a.levels();
+    /// let levels_of_crossings: Vec<u32> = a.crossings().map(|v| levels.level(v)).collect();
+    /// assert_eq!(levels_of_crossings.len(), 3);
+    /// ```
+    pub fn of(set: &SampleSet) -> Result<Arrangement, Error> {
+        Arrangement::build(set, crate::discrepancy::arrangement::DEFAULT_MEMORY_LIMIT, &crate::progress::Quiet)
     }
 
-    /// As [`Arrangement::from_distinct`], reporting each inserted line to `progress` and stopping
-    /// when it asks.
-    pub fn from_distinct_with_progress(
+    /// The arrangement of `set`'s dual lines, refused ([`Error::TooLarge`]) when it would need more
+    /// than `memory_limit` bytes or more than is available, reporting each inserted line to
+    /// `progress` and stopping when it asks ([`Error::Cancelled`]).
+    pub fn build(
+        set: &SampleSet,
+        memory_limit: usize,
+        progress: &dyn crate::progress::Progress,
+    ) -> Result<Arrangement, Error> {
+        let d = Distinct::new(set.points());
+        Arrangement::check_memory(d.len(), memory_limit)?;
+        Ok(Arrangement::from_distinct_with_progress(&d, progress)?)
+    }
+
+    /// The arrangement of the dual lines of `d`'s points, inserted in their (lexicographic) order, by
+    /// increasing slope, so that each line enters at the bottom of the frame; each inserted line is
+    /// reported to `progress`, which may stop the construction.
+    pub(crate) fn from_distinct_with_progress(
         d: &Distinct,
         progress: &dyn crate::progress::Progress,
     ) -> Result<Arrangement, crate::progress::Cancelled> {
@@ -191,7 +226,7 @@ impl Arrangement {
     }
 
     /// An empty arrangement with reserved room.
-    pub fn with_capacity(lines: usize, vertices: usize, edges: usize, faces: usize) -> Arrangement {
+    pub(crate) fn with_capacity(lines: usize, vertices: usize, edges: usize, faces: usize) -> Arrangement {
         Arrangement {
             dcel: Dcel::default(),
             lines: Vec::with_capacity(lines),
@@ -206,6 +241,17 @@ impl Arrangement {
         }
     }
 
+    /// The level of every crossing (see [`levels`]).
+    pub fn levels(&self) -> levels::Levels {
+        levels::levels(self)
+    }
+
+    /// The vertices that are crossings of dual lines (the others are the frame's ends).
+    pub fn crossings(&self) -> impl Iterator<Item = VertexId> + '_ {
+        self.dcel.vertices().filter(|v| matches!(self.vertices[v.index()], VertexKind::Crossing(..)))
+    }
+
+    /// The subdivision's topology.
     pub fn dcel(&self) -> &Dcel {
         &self.dcel
     }
@@ -215,14 +261,17 @@ impl Arrangement {
         &self.lines
     }
 
+    /// The multiplicity of each line (how many samples share its point).
     pub fn multiplicity(&self) -> &[u32] {
         &self.multiplicity
     }
 
+    /// What vertex `v` is.
     pub fn vertex_kind(&self, v: VertexId) -> VertexKind {
         self.vertices[v.index()]
     }
 
+    /// What every vertex is, by index.
     pub fn vertex_kinds(&self) -> &[VertexKind] {
         &self.vertices
     }
@@ -302,7 +351,7 @@ impl Arrangement {
 
     /// Inserts the dual line of `r` (a point not yet inserted) with multiplicity `weight`, by
     /// walking its zone. Returns the number of half-edges the walk visited.
-    pub fn insert(&mut self, r: Point, weight: u32) -> u32 {
+    pub(crate) fn insert(&mut self, r: Point, weight: u32) -> u32 {
         debug_assert!(!self.lines.contains(&r), "coincident lines are inserted once, with a multiplicity");
         let id = self.lines.len() as u32;
         self.lines.push(r);

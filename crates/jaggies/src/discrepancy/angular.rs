@@ -20,10 +20,10 @@
 //! `c` ([`boundary_partners`]) are sorted along as entries of weight zero: one that falls in a group
 //! of sample points is that group's line, already evaluated; one alone takes the current count.
 //!
-//! *Exact order, cheaply.* Entries sort by a fixed-point pseudo-angle ([`pencil_key`]) packed with
+//! *Exact order, cheaply.* Entries sort by a fixed-point pseudo-angle (`pencil_key`) packed with
 //! the point's index into one `u64`, by a counting sort on the top bits. By the error bound proved
-//! at [`pencil_key`], two keys at least two units apart are in the exact order
-//! ([`cmp_pencil_keys`]); so the order can be wrong only inside *uncertain runs* of entries whose
+//! at `pencil_key`, two keys at least two units apart are in the exact order
+//! (`cmp_pencil_keys`); so the order can be wrong only inside *uncertain runs* of entries whose
 //! consecutive keys are closer than that, and everything across runs is certified. Each uncertain
 //! run (rare for generic points; the collinear groups of lattices) is sorted with the exact
 //! comparator [`cmp_pencil_direction`] (an insertion sort, or a merge sort past a budget, so the worst
@@ -31,13 +31,13 @@
 //! apart and exactly otherwise. No decision depends on an unchecked float.
 //!
 //! *Areas.* For a centre strictly inside the pixel, the directions to the four corners are events
-//! of the same sweep ([`CornerEvents`]): between events the rotating line leaves the pixel through
-//! fixed edges, decided exactly, so each area is a two-term formula ([`area_left_of_chord`]).
+//! of the same sweep (`CornerEvents`): between events the rotating line leaves the pixel through
+//! fixed edges, decided exactly, so each area is a two-term formula (`area_left_of_chord`).
 //!
 //! *Pruning.* Rotating about an interior centre, the area is `R²/2`-Lipschitz in the angle (`R` the
 //! distance to the farthest corner), and the angle is within a factor 2 of the pseudo-angle; so the key difference to the last line whose area was
-//! constructed bounds the area of the next ([`area_reach`]). When no area in that interval lets the
-//! line strictly beat the best so far ([`Best::cannot_improve`]), its area is not constructed.
+//! constructed bounds the area of the next (`area_reach`). When no area in that interval lets the
+//! line strictly beat the best so far (`Best::cannot_improve`), its area is not constructed.
 //! Skipped lines could not have replaced the best (ties keep the earlier one), so the result, witness
 //! included, is the same as without pruning; only fewer areas are built.
 //!
@@ -47,7 +47,8 @@
 //! what any splitting merged left to right gives, so it does not depend on the number of threads.
 
 use super::{boundary_partners, distinct, fractions, Best, Contender, Discrepancy, Through};
-use crate::construct::{area_left_of, area_left_of_chord, coordinates_are_regular, Edge};
+use crate::construct::area_left_of;
+use crate::construct::fast::{area_left_of_chord, coordinates_are_regular, Edge};
 use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
 use crate::progress::{Cancelled, Progress, Quiet};
 use crate::sample_set::{Distinct, SampleSet};
@@ -574,17 +575,13 @@ mod tests {
     use super::*;
 
     fn generated(seed: u64, n: usize) -> SampleSet {
-        // A small LCG is enough here: lattices and random points, with duplicates.
-        let mut s = seed;
-        let mut next = move || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        // Lattices and random points, with duplicates.
+        let mut rng = crate::sampling::rng::Rng::new(seed);
         let lattice = seed % 3 == 0;
         SampleSet::new(
             (0..n)
                 .map(|_| {
-                    let (x, y) = (next(), next());
+                    let (x, y) = (rng.unit(), rng.unit());
                     if lattice {
                         Point::new((x * 9.0).floor() / 8.0, (y * 9.0).floor() / 8.0)
                     } else {

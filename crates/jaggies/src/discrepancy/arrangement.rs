@@ -47,7 +47,7 @@ pub fn discrepancy_with_progress(
             let (p, q) = (lines[a as usize], lines[b as usize]);
             let (left, right) = if p.x < q.x { (p, q) } else { (q, p) };
             // Below the line is left of the direction from its right point to its left point.
-            best.offer(right, left, [Through::Sample, Through::Sample], levels.level(v), levels.on(v));
+            best.offer(right, left, [Through::Sample, Through::Sample], levels.level_at(v), levels.on_at(v));
         }
     }
 

@@ -4,9 +4,9 @@
 //!
 //! *What.* For a sample set `S` of `n` points in the pixel `U = [0,1]²` (a multiset),
 //! `D(S) = sup_h |area(h ∩ U) − |S ∩ h| / n|` over all open and closed half-planes `h`
-//! (`docs/halfplane-discrepancy.md`). Every
-//! algorithm returns the value together with a [`Witness`]: a half-plane, given by two exact points on
-//! its boundary line, that attains it, so that anyone can recount and recompute it.
+//! (`docs/halfplane-discrepancy.md`). Every algorithm returns the value, correctly rounded, together
+//! with a [`Witness`]: a half-plane, given by two exact points on its boundary line, that attains
+//! it, so that anyone can recount and recompute it.
 //!
 //! *How.* The supremum is attained on a finite set of candidate lines:
 //! 1. every line through two distinct sample points (vertical ones included);
@@ -18,107 +18,105 @@
 //! For a line with `left` sample points strictly on its left and `on` on it, the *closed* value
 //! `(left + on)/n − area(left side)` and the *open* value `area(left side) − left/n` are the two
 //! numbers to take; the right side gives the same two again. Counts are exact integers decided by
-//! exact predicates; only the area and the final subtraction are floating point ([`Best::offer`]).
+//! exact predicates; only the area and the final subtraction are floating point, with a proven error
+//! bound. Every candidate within twice that bound of the largest float value is kept, and only those
+//! are evaluated exactly ([`crate::exact`]): the exact maximum is rounded to the nearest double, and
+//! the witness is the first maximal half-plane in a fixed order (see [`Witness`]).
 //!
 //! The algorithms differ only in how they obtain the counts:
 //! - [`brute`]: count every candidate line directly, `O(n³)`. The oracle, kept forever.
 //! - [`angular`]: for each point, sort the others by direction exactly and rotate, `O(n² log n)`.
 //! - [`arrangement`]: the levels of the vertices of the dual line arrangement, `O(n²)` time and memory.
 //!
+//! All of them, and the [`Evaluator`], return the same [`Discrepancy`], bit for bit.
+//!
 //! *Invariants.* Duplicate points are merged into one point with a multiplicity before any
-//! geometry ([`Distinct`]); every count is a sum of multiplicities. Lines through several points are
-//! evaluated once (brute evaluates them once per pair, which is harmless).
+//! geometry; every count is a sum of multiplicities. Lines through several points are evaluated once
+//! (brute evaluates them once per pair, which is harmless).
 
 pub mod angular;
 pub mod arrangement;
 pub mod brute;
-pub mod check;
-pub mod small;
+pub(crate) mod small;
 
 use crate::construct::area_left_of;
+use crate::error::Error;
 use crate::exact::{larger_line_value, line_values, ExactValue};
 use crate::predicates::{cmp_folded_directions, cmp_lex, orient2d, Point, Sign};
+use crate::progress::Progress;
 use crate::sample_set::{Distinct, SampleSet};
 use std::cmp::Ordering;
-use std::fmt;
-use std::str::FromStr;
 
-/// The exact algorithms.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Algorithm {
-    /// `O(n³)`: every candidate line, counted directly. The reference.
-    Brute,
-    /// `O(n² log n)`: rotating a line about every point.
-    Angular,
-    /// `O(n²)` time and memory: levels in the dual arrangement.
-    Arrangement,
-}
-
-impl Algorithm {
-    pub const ALL: [Algorithm; 3] = [Algorithm::Brute, Algorithm::Angular, Algorithm::Arrangement];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Algorithm::Brute => "brute",
-            Algorithm::Angular => "angular",
-            Algorithm::Arrangement => "arrangement",
-        }
+crate::named_enum! {
+    /// The exact algorithms. All give the same result, bit for bit.
+    pub enum Algorithm: "algorithm" {
+        /// `O(n³)`: every candidate line, counted directly. The reference.
+        Brute = "brute",
+        /// `O(n² log n)` time, `O(n)` memory: rotating a line about every point. The default.
+        Angular = "angular",
+        /// `O(n²)` time and memory: levels in the dual arrangement.
+        Arrangement = "arrangement",
     }
 }
 
-impl fmt::Display for Algorithm {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+#[cfg(feature = "serde")]
+crate::serde_by_name!(Algorithm);
+
+crate::named_enum! {
+    /// What a point on a witness line is: one of the samples, or an exact point of the pixel's
+    /// boundary (an end of a midpoint chord, or a corner for the lines along the pixel's edges).
+    pub enum Through: "kind of point" {
+        /// A sample point.
+        Sample = "sample",
+        /// An exact point of the pixel's boundary.
+        Boundary = "boundary",
     }
 }
 
-impl FromStr for Algorithm {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Algorithm, String> {
-        Algorithm::ALL
-            .into_iter()
-            .find(|a| a.name() == s)
-            .ok_or_else(|| format!("unknown algorithm '{s}' (expected brute, angular or arrangement)"))
-    }
-}
+#[cfg(feature = "serde")]
+crate::serde_by_name!(Through);
 
-/// What a point on a witness line is: one of the samples, or an exact point of the pixel's boundary
-/// (an end of a midpoint chord, or a corner for the lines along the pixel's edges).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Through {
-    Sample,
-    Boundary,
-}
-
-/// A side of the directed line `through[0] → through[1]`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Side {
-    Left,
-    Right,
-}
-
-/// A half-plane that attains the discrepancy, in its canonical form: the boundary line is given by
-/// two exact points on it, the lexicographically first (`through[0]`, smaller `x`, then smaller `y`)
-/// and a later one, and the half-plane is the side to the left of `through[0] → through[1]`. When two
-/// or more samples lie on the line, the points are the two lexicographically smallest of them;
-/// otherwise they are the one sample and its first single-point partner on the line
-/// ([`boundary_partners`]).
+/// A half-plane that attains the discrepancy, in its canonical form.
+///
+/// The half-plane is the part of the plane *left of the directed line* `through[0] → through[1]`
+/// (closed: points on the line belong to it; open: they do not). The two points are exact and in
+/// lexicographic order: the two lexicographically smallest samples on the line when two or more lie
+/// on it, else its one sample and the first of that sample's single-point partners
+/// ([`boundary_partners`]) on the line.
+///
+/// *Tie-break.* Of the half-planes attaining the exact maximum, the witness is the first by the
+/// direction of its boundary line (folded into `(−π/2, π/2]`, counter-clockwise from straight down),
+/// then, for parallel lines, from right to left, then closed before open: an order of the
+/// half-planes themselves, the same whichever algorithm found them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Witness {
     /// Two distinct exact points on the boundary line, in lexicographic order.
     pub through: [Point; 2],
+    /// What each of the two points is.
     pub kinds: [Through; 2],
-    /// The half-plane is this side of the directed line `through[0] → through[1]`.
-    pub side: Side,
     /// Whether the points on the line belong to the half-plane.
     pub closed: bool,
-    /// `area(h ∩ U)`, the exact area correctly rounded.
+    /// `area(h ∩ U)`: the exact area, correctly rounded.
     pub area: f64,
     /// The number of sample points in the half-plane, with multiplicity.
     pub count: u32,
 }
 
 impl Witness {
+    /// Whether `p` belongs to the half-plane, decided exactly.
+    pub fn contains(&self, p: Point) -> bool {
+        match orient2d(self.through[0], self.through[1], p) {
+            Sign::Positive => true,
+            Sign::Zero => self.closed,
+            Sign::Negative => false,
+        }
+    }
+
+    /// How many of `points` (with multiplicity) the half-plane holds: a recount from scratch.
+    pub fn count_in(&self, points: &[Point]) -> u32 {
+        points.iter().filter(|&&p| self.contains(p)).count() as u32
+    }
+
     /// The exact value `|count/n − area|` of this half-plane (with its exact area).
     pub fn exact_value(&self, n: u32) -> ExactValue {
         let values = line_values(self.through[0], self.through[1], self.count, 0, n);
@@ -128,6 +126,21 @@ impl Witness {
             values.open
         }
     }
+
+    /// The half-plane in words, for people.
+    pub fn description(&self, n: u32) -> String {
+        let [a, b] = self.through;
+        format!(
+            "the {} half-plane left of the directed line from ({}, {}) to ({}, {}): {} of {n} points, area {}",
+            if self.closed { "closed" } else { "open" },
+            a.x,
+            a.y,
+            b.x,
+            b.y,
+            self.count,
+            self.area
+        )
+    }
 }
 
 /// The discrepancy of a sample set and a half-plane attaining it.
@@ -135,7 +148,9 @@ impl Witness {
 pub struct Discrepancy {
     /// The exact discrepancy, correctly rounded to the nearest double (ties to even).
     pub value: f64,
+    /// The number of points of the set, with multiplicity.
     pub n: u32,
+    /// A half-plane attaining it (see [`Witness`] for which one).
     pub witness: Witness,
 }
 
@@ -146,14 +161,69 @@ impl Discrepancy {
     }
 }
 
-/// The exact half-plane discrepancy by the chosen algorithm. `Arrangement` uses
-/// [`arrangement::DEFAULT_MEMORY_LIMIT`]; call [`arrangement::discrepancy`] to choose the limit.
-pub fn discrepancy(set: &SampleSet, algorithm: Algorithm) -> Result<Discrepancy, crate::arrangement::TooLarge> {
-    match algorithm {
-        Algorithm::Brute => Ok(brute::discrepancy(set)),
-        Algorithm::Angular => Ok(angular::discrepancy(set)),
-        Algorithm::Arrangement => arrangement::discrepancy(set, arrangement::DEFAULT_MEMORY_LIMIT),
+/// How [`discrepancy_with`] computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Options {
+    /// The algorithm; all give the same result.
+    pub algorithm: Algorithm,
+    /// The memory the arrangement may use, in bytes (it also refuses more than is available).
+    pub memory_limit: usize,
+    /// Threads for the angular sweep: `None` for the current pool (by default all cores). The result
+    /// never depends on it.
+    pub threads: Option<usize>,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options { algorithm: Algorithm::Angular, memory_limit: arrangement::DEFAULT_MEMORY_LIMIT, threads: None }
     }
+}
+
+/// The exact half-plane discrepancy of `set`, with a witness (the angular sweep, on all cores).
+///
+/// ```
+/// use jaggies::{discrepancy, Point, SampleSet};
+///
+/// // The 2 × 2 grid: its worst half-planes cut off a row or a column, 1/4 too many points.
+/// let set = SampleSet::try_from(&[[0.25, 0.25], [0.25, 0.75], [0.75, 0.25], [0.75, 0.75]][..]).unwrap();
+/// let d = discrepancy(&set);
+/// assert_eq!(d.value, 0.25);
+/// assert_eq!(d.exact().to_string(), "1/4");
+/// assert_eq!(d.witness.count_in(set.points()), d.witness.count);
+/// ```
+pub fn discrepancy(set: &SampleSet) -> Discrepancy {
+    angular::discrepancy(set)
+}
+
+/// The exact half-plane discrepancy with a chosen algorithm, memory limit and number of threads,
+/// reporting to `progress` (in units of points: `n` in all) and stopping when it asks.
+///
+/// Errors: [`Error::TooLarge`] when the arrangement would not fit, [`Error::Cancelled`], and
+/// [`Error::InvalidArgument`] for zero threads.
+///
+/// ```
+/// use jaggies::discrepancy::{discrepancy_with, Algorithm, Options};
+/// use jaggies::{progress::Quiet, SampleSet};
+///
+/// let set: SampleSet = "0.1 0.6\n0.8 0.6\n".parse().unwrap();
+/// let options = Options { algorithm: Algorithm::Arrangement, ..Options::default() };
+/// let d = discrepancy_with(&set, &options, &Quiet).unwrap();
+/// // The exact value 5404319552844595/2^53 is itself a double: 0.6.
+/// assert_eq!(d.value, 0.6);
+/// ```
+pub fn discrepancy_with(set: &SampleSet, options: &Options, progress: &dyn Progress) -> Result<Discrepancy, Error> {
+    crate::parallel::with_threads(options.threads, || match options.algorithm {
+        Algorithm::Brute => {
+            let d = brute::discrepancy(set);
+            if progress.advance(set.len() as u64) {
+                Ok(d)
+            } else {
+                Err(Error::Cancelled)
+            }
+        }
+        Algorithm::Angular => Ok(angular::discrepancy_with_progress(set, progress)?),
+        Algorithm::Arrangement => arrangement::discrepancy_with_progress(set, options.memory_limit, progress),
+    })?
 }
 
 /// At most six exact boundary points `b` such that the lines `p–b` are the single-point candidates
@@ -172,6 +242,7 @@ impl Partners {
         }
     }
 
+    /// The partner points.
     pub fn as_slice(&self) -> &[Point] {
         &self.points[..self.len]
     }
@@ -409,8 +480,7 @@ impl<'a> Best<'a> {
         let chosen = chosen.expect("every sample set has at least one candidate line");
         let (through, kinds) = canonical_points(d, chosen.line.a, chosen.line.b);
         let count = if chosen.closed { chosen.line.left + chosen.line.on } else { chosen.line.left };
-        let witness =
-            Witness { through, kinds, side: Side::Left, closed: chosen.closed, area: chosen.area.to_f64(), count };
+        let witness = Witness { through, kinds, closed: chosen.closed, area: chosen.area.to_f64(), count };
         let discrepancy = Discrepancy { value: chosen.value.to_f64(), n, witness };
         (discrepancy, self.contenders)
     }
@@ -465,9 +535,21 @@ fn canonical_points(d: &Distinct, a: Point, b: Point) -> ([Point; 2], [Through; 
 }
 
 /// Exact evaluations of many sets, one after another, without allocating: the inner loop of
-/// searches and optimisers. Small sets go through [`small`], larger ones through the sequential
-/// [`angular`] sweep (a search runs many evaluators in parallel, one per thread, rather than one
-/// evaluation on many threads).
+/// searches and optimisers. Small sets go through a kernel made for them, larger ones through the
+/// sequential angular sweep (a search runs many evaluators in parallel, one per thread, rather than
+/// one evaluation on many threads). The results are those of [`discrepancy`], bit for bit.
+///
+/// ```
+/// use jaggies::{discrepancy, sampling::{generate, Kind}, Evaluator, Point};
+///
+/// let mut evaluator = Evaluator::new();
+/// for seed in 0..10 {
+///     let set = generate(Kind::Jittered, 16, seed).unwrap();
+///     assert_eq!(evaluator.evaluate(&set), discrepancy(&set));
+/// }
+/// // Raw points are checked first.
+/// assert!(evaluator.evaluate_points(&[Point::new(0.5, 2.0)]).is_err());
+/// ```
 #[derive(Default)]
 pub struct Evaluator {
     distinct: Distinct,
@@ -475,21 +557,47 @@ pub struct Evaluator {
     weights: Vec<u32>,
     scratch: angular::Scratch,
     small: small::SmallScratch,
+    /// Points normalised (`-0.0` to `0.0`) when a caller's had a negative zero.
+    normalised: Vec<Point>,
 }
 
 impl Evaluator {
+    /// An evaluator with empty buffers; they grow to the largest set it sees.
     pub fn new() -> Evaluator {
         Evaluator::default()
     }
 
     /// The exact half-plane discrepancy of `set`.
     pub fn evaluate(&mut self, set: &SampleSet) -> Discrepancy {
-        self.evaluate_points(set.points())
+        self.evaluate_valid(set.points())
     }
 
-    /// As [`Evaluator::evaluate`], for points already known to be a valid sample set (non-empty,
-    /// finite, in `[0, 1]`, no `-0.0`), as a generator or an optimiser produces them.
-    pub fn evaluate_points(&mut self, points: &[Point]) -> Discrepancy {
+    /// The exact half-plane discrepancy of `points`, checked to be a sample set first (non-empty,
+    /// finite, in `[0, 1]`): [`Error::SampleSet`] naming the first bad point otherwise.
+    pub fn evaluate_points(&mut self, points: &[Point]) -> Result<Discrepancy, Error> {
+        if points.is_empty() {
+            return Err(crate::sample_set::SampleSetError::Empty.into());
+        }
+        let mut negative_zero = false;
+        for (index, p) in points.iter().enumerate() {
+            crate::sample_set::check_coordinate(index, 'x', p.x)?;
+            crate::sample_set::check_coordinate(index, 'y', p.y)?;
+            negative_zero |= p.x.is_sign_negative() || p.y.is_sign_negative();
+        }
+        if negative_zero {
+            let mut normalised = std::mem::take(&mut self.normalised);
+            normalised.clear();
+            normalised.extend(points.iter().map(|p| Point::new(p.x + 0.0, p.y + 0.0)));
+            let d = self.evaluate_valid(&normalised);
+            self.normalised = normalised;
+            return Ok(d);
+        }
+        Ok(self.evaluate_valid(points))
+    }
+
+    /// As [`Evaluator::evaluate_points`], for points known to be a valid sample set (non-empty,
+    /// finite, in `[0, 1]`, no `-0.0`), as the library's generators and optimisers make them.
+    pub(crate) fn evaluate_valid(&mut self, points: &[Point]) -> Discrepancy {
         debug_assert!(SampleSet::new(points.to_vec()).map(|s| s.points() == points).unwrap_or(false));
         self.distinct.refill(points);
         let n = self.distinct.n;

@@ -36,7 +36,7 @@
 //! beats the `O(m² log m)` sweep ([`SMALL_MAX_POINTS`], measured in docs/benchmarks.md).
 
 use super::{boundary_partners, Best, Contender, Discrepancy, Through};
-use crate::construct::{areas_left_of_lines_through_interior, coordinates_are_regular};
+use crate::construct::fast::{areas_left_of_lines_through_interior, coordinates_are_regular};
 use crate::predicates::{
     biased_pencil_key, cmp_pencil_direction, cmp_pencil_keys, cmp_pencil_keys_x8, pencil_half, pencil_key,
     pencil_key_of_folded, Point, Sign,
@@ -362,13 +362,8 @@ mod tests {
         // Lines whose value by the fractions table is a few ulps above, at or below the threshold,
         // for every n up to 64 and every count: `may_reach` must flag every line that reaches it,
         // and every lane whose area is NaN.
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = crate::sampling::rng::Rng::new(0x2545_f491_4f6c_dd1d);
+        let mut next = || rng.next_u64();
         let mut reaching = 0;
         for n in 1..=64u32 {
             let table = fractions(n);

@@ -290,26 +290,26 @@ pub(super) fn at_least_same_denominator(first: &FixedRatio, second: &FixedRatio)
 
 #[cfg(test)]
 mod tests {
-    use super::super::wide::tests::Xorshift;
     use super::super::Ratio;
     use super::*;
+    use crate::sampling::rng::Rng;
 
     #[test]
     fn fixed_rounding_agrees_with_the_wide_rounding_at_midpoints_and_elsewhere() {
         // Numerators and denominators within the fast path's bounds (below 2^277 and 2^273), and
         // exact midpoints between doubles (an odd 54-bit integer over a power of two).
-        let mut rng = Xorshift(0xf1_ed00);
+        let mut rng = Rng::new(0xf1_ed00);
         for case in 0..20_000 {
             let (numerator, denominator) = if case % 3 == 0 {
-                let m = (rng.next() >> 10) | 1;
+                let m = (rng.next_u64() >> 10) | 1;
                 (
-                    Fixed::from_u128(m as u128).shl((rng.next() % 200) as u32),
-                    Fixed::from_u128(1).shl((rng.next() % 270) as u32),
+                    Fixed::from_u128(m as u128).shl((rng.next_u64() % 200) as u32),
+                    Fixed::from_u128(1).shl((rng.next_u64() % 270) as u32),
                 )
             } else {
-                let n =
-                    Fixed::from_u128(rng.next() as u128 | (rng.next() as u128) << 64).shl((rng.next() % 148) as u32);
-                let d = Fixed::from_u128(rng.next() as u128 | 1).shl((rng.next() % 200) as u32);
+                let n = Fixed::from_u128(rng.next_u64() as u128 | (rng.next_u64() as u128) << 64)
+                    .shl((rng.next_u64() % 148) as u32);
+                let d = Fixed::from_u128(rng.next_u64() as u128 | 1).shl((rng.next_u64() % 200) as u32);
                 (n, d)
             };
             let fixed = FixedRatio { numerator, denominator };

@@ -25,9 +25,9 @@
 //! value. No division, no rounding, no case analysis beyond the signs of the `σ`s, which are exact.
 //!
 //! *Integers.* Two paths compute the same values. Coordinates that are multiples of `2^-60` (every
-//! generated pattern, most files: scale `S ≤ 60`) take [`fixed`]: six-limb two's-complement
+//! generated pattern, most files: scale `S ≤ 60`) take `fixed`: six-limb two's-complement
 //! integers with unrolled loops, every bound fixed in advance. Any other doubles (down to `5e-324`)
-//! take [`wide`]: sign-magnitude integers of up to [`WIDE`] limbs that track the limbs in use. Both
+//! take `wide`: sign-magnitude integers of up to `WIDE` limbs that track the limbs in use. Both
 //! are written here rather than taken from a crate: a heap-allocating big integer (num-bigint)
 //! measured 875 ns per exact value, several times a whole evaluation of a 16-point set, and the
 //! fixed-width crates either work in bytes or stop at 256 bits. `num-bigint` is used only to print a
@@ -37,7 +37,7 @@
 //! `σ`s at most `2S + 5`, the area's numerator `4S + 12` and denominator `4S + 5`; a value's
 //! numerator and denominator at most `4S + 45`; the products that compare two values `8S + 90`, and
 //! the rounding at most `4S + 110`. `WIDE = 140` limbs cover `S ≤ 1074`, the largest there is, and
-//! comparisons of fast-path values use [`COMPARE`] limbs. Every wide operation checks that its
+//! comparisons of fast-path values use `COMPARE` limbs. Every wide operation checks that its
 //! result fits (a bug otherwise).
 //!
 //! *Rounding.* [`ExactValue::to_f64`] finds `floor(value · 2^k)` with 55 significant bits by one
@@ -401,8 +401,9 @@ fn wide_line_values(a: Point, b: Point, left: u32, on: u32, n: u32) -> LineValue
 
 #[cfg(test)]
 mod tests {
-    use super::wide::tests::{big, Xorshift};
+    use super::wide::tests::{big, random_wide};
     use super::*;
+    use crate::sampling::rng::Rng;
     use num_bigint::BigInt;
 
     /// An independent correct rounding: the rational as a long decimal with a sticky digit, read by
@@ -432,20 +433,20 @@ mod tests {
 
     #[test]
     fn rounding_is_correct_against_a_decimal_oracle() {
-        let mut rng = Xorshift(0x0dd_ba11_cafe_f00d);
+        let mut rng = Rng::new(0x0dd_ba11_cafe_f00d);
         let mut checked = 0;
         for case in 0..6000 {
-            let (la, lb) = (1 + (rng.next() % 6) as usize, 1 + (rng.next() % 6) as usize);
-            let mut a = rng.wide::<40>(la).abs();
-            let mut b = rng.wide::<40>(lb).abs();
+            let (la, lb) = (1 + (rng.next_u64() % 6) as usize, 1 + (rng.next_u64() % 6) as usize);
+            let mut a = random_wide::<40>(&mut rng, la).abs();
+            let mut b = random_wide::<40>(&mut rng, lb).abs();
             if b.is_zero() {
                 continue;
             }
             // Exact midpoints and exact doubles too: a = (2m + 1)·2^j, b = 2^i.
             if case % 7 == 0 {
-                let m = rng.next() >> 10 | 1;
-                a = Wide::from_u64(m).shl((rng.next() % 100) as u32);
-                b = Wide::from_u64(1).shl((rng.next() % 1200) as u32);
+                let m = rng.next_u64() >> 10 | 1;
+                a = Wide::from_u64(m).shl((rng.next_u64() % 100) as u32);
+                b = Wide::from_u64(1).shl((rng.next_u64() % 1200) as u32);
             }
             let r = Ratio { numerator: a, denominator: b };
             let expected = rounded_by_decimal(&big(&a), &big(&b));
@@ -490,15 +491,15 @@ mod tests {
     fn the_fast_path_agrees_with_the_wide_path() {
         // Random lines through points that are multiples of 2^-k (k up to 60), lattice lines, axis
         // lines and lines through corners, with random counts: the same values, the same rounding.
-        let mut rng = Xorshift(0xfa57_0001);
-        let coordinate = |rng: &mut Xorshift| -> f64 {
-            match rng.next() % 6 {
+        let mut rng = Rng::new(0xfa57_0001);
+        let coordinate = |rng: &mut Rng| -> f64 {
+            match rng.next_u64() % 6 {
                 0 => 0.0,
                 1 => 1.0,
-                2 => (rng.next() % 9) as f64 / 8.0,
+                2 => (rng.next_u64() % 9) as f64 / 8.0,
                 _ => {
-                    let k = 1 + rng.next() % 60;
-                    ((rng.next() >> (64 - k)) as f64 / (1u64 << k) as f64).min(1.0)
+                    let k = 1 + rng.next_u64() % 60;
+                    ((rng.next_u64() >> (64 - k)) as f64 / (1u64 << k) as f64).min(1.0)
                 }
             }
         };
@@ -511,9 +512,9 @@ mod tests {
             if a == b {
                 continue;
             }
-            let n = 1 + (rng.next() % 5000) as u32;
-            let left = (rng.next() % (n as u64 + 1)) as u32;
-            let on = (rng.next() % (n as u64 + 1 - left as u64)) as u32;
+            let n = 1 + (rng.next_u64() % 5000) as u32;
+            let left = (rng.next_u64() % (n as u64 + 1)) as u32;
+            let on = (rng.next_u64() % (n as u64 + 1 - left as u64)) as u32;
             let fast = line_values(a, b, left, on, n);
             let wide = wide_line_values(a, b, left, on, n);
             assert!(matches!(fast.closed.ratio, Tier::Fixed(_)), "{a:?} {b:?} take the fast path");

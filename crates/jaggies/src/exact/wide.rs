@@ -246,6 +246,7 @@ impl<const L: usize> Wide<L> {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::sampling::rng::Rng;
     use num_bigint::{BigInt, Sign as BigSign};
 
     pub(crate) fn big<const L: usize>(w: &Wide<L>) -> BigInt {
@@ -253,40 +254,29 @@ pub(crate) mod tests {
         BigInt::from_biguint(sign, w.biguint())
     }
 
-    /// A small xorshift generator for the tests of this module and its siblings.
-    pub(crate) struct Xorshift(pub(crate) u64);
-
-    impl Xorshift {
-        pub(crate) fn next(&mut self) -> u64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            self.0
+    /// A random integer of at most `limbs` limbs, some of them zero, of either sign: the operands of the tests of
+    /// this module and its siblings.
+    pub(crate) fn random_wide<const L: usize>(rng: &mut Rng, limbs: usize) -> Wide<L> {
+        let mut w = Wide::<L>::ZERO;
+        for k in 0..limbs {
+            w.limbs[k] = if rng.below(5) == 0 { 0 } else { rng.next_u64() >> rng.below(64) };
         }
-
-        /// A random integer of at most `limbs` limbs, some of them zero, of either sign.
-        pub(crate) fn wide<const L: usize>(&mut self, limbs: usize) -> Wide<L> {
-            let mut w = Wide::<L>::ZERO;
-            for k in 0..limbs {
-                w.limbs[k] = if self.next() % 5 == 0 { 0 } else { self.next() >> (self.next() % 64) };
-            }
-            w.negative = self.next() % 2 == 0;
-            w.trim_from(limbs);
-            w
-        }
+        w.negative = rng.below(2) == 0;
+        w.trim_from(limbs);
+        w
     }
 
     #[test]
     fn wide_arithmetic_agrees_with_num_bigint() {
-        let mut rng = Xorshift(0x1234_5678_9abc_def1);
+        let mut rng = Rng::new(0x1234_5678_9abc_def1);
         for _ in 0..20_000 {
-            let (la, lb) = ((rng.next() % 5) as usize, (rng.next() % 5) as usize);
-            let a = rng.wide::<12>(la);
-            let b = rng.wide::<12>(lb);
+            let (la, lb) = ((rng.next_u64() % 5) as usize, (rng.next_u64() % 5) as usize);
+            let a = random_wide::<12>(&mut rng, la);
+            let b = random_wide::<12>(&mut rng, lb);
             assert_eq!(big(&a.add(&b)), big(&a) + big(&b));
             assert_eq!(big(&a.sub(&b)), big(&a) - big(&b));
             assert_eq!(big(&a.mul(&b)), big(&a) * big(&b));
-            let s = (rng.next() % 200) as u32;
+            let s = (rng.next_u64() % 200) as u32;
             assert_eq!(big(&a.shl(s)), big(&a) << s);
             let magnitude = BigInt::from_biguint(BigSign::Plus, a.biguint());
             assert_eq!(big(&a.abs().shr_magnitude(s)), magnitude >> s);

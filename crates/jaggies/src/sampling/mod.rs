@@ -3,8 +3,8 @@
 //! # Design note
 //!
 //! *What.* [`generate`] makes `n` points in `[0, 1)²` of a [`Kind`]: regular and stratified
-//! patterns ([`stratified`]), low-discrepancy sequences and lattices ([`low_discrepancy`]), and
-//! Poisson-disk points ([`poisson`]).
+//! patterns (`stratified`), low-discrepancy sequences and lattices (`low_discrepancy`), and
+//! Poisson-disk points (`poisson`).
 //!
 //! *Determinism.* Every random choice comes from [`rng::Rng`] seeded from the seed (integer
 //! arithmetic only), and every coordinate is computed by IEEE operations in a fixed order, so the
@@ -19,128 +19,192 @@
 //! scrambling", JCGT 9(4) (2020); Roberts, "The unreasonable effectiveness of quasirandom sequences"
 //! (2018); Yuksel, "Sample elimination for generating Poisson disk sample sets", CGF 34(2) (2015).
 
-pub mod low_discrepancy;
-pub mod poisson;
+pub(crate) mod low_discrepancy;
+pub(crate) mod poisson;
 pub mod rng;
-pub mod stratified;
+pub(crate) mod stratified;
 
+use crate::error::Error;
 use crate::predicates::Point;
-use std::fmt;
-use std::str::FromStr;
+use crate::sample_set::SampleSet;
 
-/// The sample patterns.
+crate::named_enum! {
+    /// The sample patterns, by the names the command line and Python use.
+    pub enum Kind: "pattern" {
+        /// The regular grid, centred in its cells.
+        Grid = "grid",
+        /// Uniform random points.
+        Random = "random",
+        /// One uniform point in each cell of the grid.
+        Jittered = "jittered",
+        /// Latin hypercube: one point in each of `n` columns and each of `n` rows.
+        NRooks = "nrooks",
+        /// Chiu–Shirley–Wang multi-jittered: jittered and n-rooks at once.
+        MultiJitter = "multijitter",
+        /// Kensler's correlated multi-jittered.
+        Cmj = "cmj",
+        /// `(i/n, φ₂(i))`.
+        Hammersley = "hammersley",
+        /// `(φ₂(i), φ₃(i))` for `i = 1..=n`.
+        Halton = "halton",
+        /// Halton with random digit permutations per base and digit.
+        HaltonScrambled = "halton-scrambled",
+        /// The 2D Sobol' (0,2)-sequence, Owen-scrambled (Burley's hash) with a shuffled index.
+        Sobol = "sobol",
+        /// The 2D Sobol' (0,2)-sequence in Gray-code order, as published.
+        SobolUnscrambled = "sobol-unscrambled",
+        /// The Fibonacci lattice (a rank-1 lattice with golden-ratio generator).
+        Fibonacci = "fibonacci",
+        /// Roberts' R2 Kronecker sequence.
+        R2 = "r2",
+        /// Poisson-disk by weighted sample elimination (toroidal distance).
+        Poisson = "poisson",
+    }
+}
+
+#[cfg(feature = "serde")]
+crate::serde_by_name!(Kind);
+
+/// The construction behind a [`Kind`], apart from how it is randomised.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Kind {
-    /// The regular grid, centred in its cells.
+pub enum Sequence {
+    /// The regular grid.
     Grid,
-    /// Uniform random points.
+    /// Independent uniform points.
     Random,
-    /// One uniform point in each cell of the grid.
+    /// One point per cell of the grid.
     Jittered,
-    /// Latin hypercube: one point in each of `n` columns and each of `n` rows.
+    /// One point per row and per column.
     NRooks,
-    /// Chiu–Shirley–Wang multi-jittered: jittered and n-rooks at once.
+    /// Chiu–Shirley–Wang multi-jittered.
     MultiJitter,
     /// Kensler's correlated multi-jittered.
     Cmj,
-    /// `(i/n, φ₂(i))`.
+    /// The Hammersley set.
     Hammersley,
-    /// `(φ₂(i), φ₃(i))` for `i = 1..=n`.
+    /// The Halton sequence.
     Halton,
-    /// Halton with random digit permutations per base and digit.
-    HaltonScrambled,
-    /// The 2D Sobol' (0,2)-sequence, Owen-scrambled (Burley's hash) with a shuffled index.
+    /// The Sobol' (0,2)-sequence.
     Sobol,
-    /// The 2D Sobol' (0,2)-sequence in Gray-code order, as published.
-    SobolUnscrambled,
-    /// The Fibonacci lattice (a rank-1 lattice with golden-ratio generator).
+    /// The Fibonacci lattice.
     Fibonacci,
-    /// Roberts' R2 Kronecker sequence.
+    /// Roberts' R2 sequence.
     R2,
-    /// Poisson-disk by weighted sample elimination (toroidal distance).
+    /// Poisson-disk points.
     Poisson,
 }
 
-impl Kind {
-    pub const ALL: [Kind; 14] = [
-        Kind::Grid,
-        Kind::Random,
-        Kind::Jittered,
-        Kind::NRooks,
-        Kind::MultiJitter,
-        Kind::Cmj,
-        Kind::Hammersley,
-        Kind::Halton,
-        Kind::HaltonScrambled,
-        Kind::Sobol,
-        Kind::SobolUnscrambled,
-        Kind::Fibonacci,
-        Kind::R2,
-        Kind::Poisson,
-    ];
+/// How a [`Kind`] randomises its [`Sequence`] beyond the sequence's own randomness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scrambling {
+    /// As constructed.
+    None,
+    /// A random permutation of the digits, per base and digit (Halton).
+    DigitPermutations,
+    /// Owen scrambling by Burley's hash, with a shuffled index (Sobol').
+    Owen,
+}
 
-    pub fn name(self) -> &'static str {
+impl Kind {
+    /// The construction behind the kind.
+    pub fn sequence(self) -> Sequence {
         match self {
-            Kind::Grid => "grid",
-            Kind::Random => "random",
-            Kind::Jittered => "jittered",
-            Kind::NRooks => "nrooks",
-            Kind::MultiJitter => "multijitter",
-            Kind::Cmj => "cmj",
-            Kind::Hammersley => "hammersley",
-            Kind::Halton => "halton",
-            Kind::HaltonScrambled => "halton-scrambled",
-            Kind::Sobol => "sobol",
-            Kind::SobolUnscrambled => "sobol-unscrambled",
-            Kind::Fibonacci => "fibonacci",
-            Kind::R2 => "r2",
-            Kind::Poisson => "poisson",
+            Kind::Grid => Sequence::Grid,
+            Kind::Random => Sequence::Random,
+            Kind::Jittered => Sequence::Jittered,
+            Kind::NRooks => Sequence::NRooks,
+            Kind::MultiJitter => Sequence::MultiJitter,
+            Kind::Cmj => Sequence::Cmj,
+            Kind::Hammersley => Sequence::Hammersley,
+            Kind::Halton | Kind::HaltonScrambled => Sequence::Halton,
+            Kind::Sobol | Kind::SobolUnscrambled => Sequence::Sobol,
+            Kind::Fibonacci => Sequence::Fibonacci,
+            Kind::R2 => Sequence::R2,
+            Kind::Poisson => Sequence::Poisson,
+        }
+    }
+
+    /// How the kind scrambles its sequence.
+    pub fn scrambling(self) -> Scrambling {
+        match self {
+            Kind::HaltonScrambled => Scrambling::DigitPermutations,
+            Kind::Sobol => Scrambling::Owen,
+            _ => Scrambling::None,
         }
     }
 
     /// Whether the seed changes the points.
     pub fn is_random(self) -> bool {
-        !matches!(
-            self,
-            Kind::Grid | Kind::Hammersley | Kind::Halton | Kind::SobolUnscrambled | Kind::Fibonacci | Kind::R2
-        )
+        self.scrambling() != Scrambling::None
+            || matches!(
+                self.sequence(),
+                Sequence::Random
+                    | Sequence::Jittered
+                    | Sequence::NRooks
+                    | Sequence::MultiJitter
+                    | Sequence::Cmj
+                    | Sequence::Poisson
+            )
     }
 }
 
-impl fmt::Display for Kind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
+/// The most points a generated pattern may have (`2^24`).
+pub const MAX_POINTS: usize = 1 << 24;
+
+/// `n` points of the pattern, in `[0, 1)²`, as a sample set: the same kind, `n` and seed give the
+/// same points bit for bit. Errors: [`Error::InvalidArgument`] for `n` of 0 or above
+/// [`MAX_POINTS`].
+///
+/// ```
+/// use jaggies::sampling::{generate, Kind};
+///
+/// let a = generate(Kind::Sobol, 64, 7).unwrap();
+/// assert_eq!(a, generate(Kind::Sobol, 64, 7).unwrap());
+/// assert_ne!(a, generate(Kind::Sobol, 64, 8).unwrap());
+/// assert!(generate(Kind::Grid, 0, 0).is_err());
+/// ```
+pub fn generate(kind: Kind, n: usize, seed: u64) -> Result<SampleSet, Error> {
+    let mut points = Vec::new();
+    generate_into(kind, n, seed, &mut points)?;
+    Ok(SampleSet::new(points).expect("generated points are a sample set"))
 }
 
-impl FromStr for Kind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Kind, String> {
-        Kind::ALL.into_iter().find(|k| k.name() == s).ok_or_else(|| {
-            let names: Vec<&str> = Kind::ALL.iter().map(|k| k.name()).collect();
-            format!("unknown pattern '{s}' (expected one of: {})", names.join(", "))
-        })
-    }
+/// As [`generate`], into `out` (cleared first), for loops that generate many sets.
+pub fn generate_into(kind: Kind, n: usize, seed: u64, out: &mut Vec<Point>) -> Result<(), Error> {
+    check_points(n)?;
+    out.clear();
+    out.extend(generate_points(kind, n, seed));
+    Ok(())
 }
 
-/// `n ≥ 1` points of the pattern, in `[0, 1)²`.
-pub fn generate(kind: Kind, n: usize, seed: u64) -> Vec<Point> {
-    assert!(n >= 1, "a pattern has at least one point");
-    let points = match kind {
-        Kind::Grid => stratified::grid(n),
-        Kind::Random => stratified::random(n, seed),
-        Kind::Jittered => stratified::jittered(n, seed),
-        Kind::NRooks => stratified::nrooks(n, seed),
-        Kind::MultiJitter => stratified::multijitter(n, seed),
-        Kind::Cmj => stratified::cmj(n, seed),
-        Kind::Hammersley => low_discrepancy::hammersley(n),
-        Kind::Halton => low_discrepancy::halton(n, None),
-        Kind::HaltonScrambled => low_discrepancy::halton(n, Some(seed)),
-        Kind::Sobol => low_discrepancy::sobol(n, Some(seed)),
-        Kind::SobolUnscrambled => low_discrepancy::sobol(n, None),
-        Kind::Fibonacci => low_discrepancy::fibonacci(n),
-        Kind::R2 => low_discrepancy::r2(n),
-        Kind::Poisson => poisson::poisson_disk(n, seed),
+/// Checks a number of points for a pattern: at least 1, at most [`MAX_POINTS`].
+pub fn check_points(n: usize) -> Result<(), Error> {
+    if n == 0 {
+        return Err(Error::InvalidArgument { name: "n", message: "a pattern has at least one point".into() });
+    }
+    if n > MAX_POINTS {
+        return Err(Error::InvalidArgument { name: "n", message: format!("{n}: at most {MAX_POINTS} points") });
+    }
+    Ok(())
+}
+
+/// The points of a pattern, for `n` already checked.
+pub(crate) fn generate_points(kind: Kind, n: usize, seed: u64) -> Vec<Point> {
+    debug_assert!(check_points(n).is_ok());
+    let scrambled = kind.scrambling() != Scrambling::None;
+    let points = match kind.sequence() {
+        Sequence::Grid => stratified::grid(n),
+        Sequence::Random => stratified::random(n, seed),
+        Sequence::Jittered => stratified::jittered(n, seed),
+        Sequence::NRooks => stratified::nrooks(n, seed),
+        Sequence::MultiJitter => stratified::multijitter(n, seed),
+        Sequence::Cmj => stratified::cmj(n, seed),
+        Sequence::Hammersley => low_discrepancy::hammersley(n),
+        Sequence::Halton => low_discrepancy::halton(n, scrambled.then_some(seed)),
+        Sequence::Sobol => low_discrepancy::sobol(n, scrambled.then_some(seed)),
+        Sequence::Fibonacci => low_discrepancy::fibonacci(n),
+        Sequence::R2 => low_discrepancy::r2(n),
+        Sequence::Poisson => poisson::poisson_disk(n, seed),
     };
     debug_assert_eq!(points.len(), n);
     debug_assert!(points.iter().all(|p| (0.0..1.0).contains(&p.x) && (0.0..1.0).contains(&p.y)));

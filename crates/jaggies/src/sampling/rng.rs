@@ -29,6 +29,7 @@ pub struct Rng {
 }
 
 impl Rng {
+    /// The generator for `seed` (SplitMix64 expands it into the state).
     pub fn new(seed: u64) -> Rng {
         let mut x = seed;
         let mut next = || {
@@ -44,6 +45,7 @@ impl Rng {
     }
 
     #[inline]
+    /// 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         let s = &mut self.s;
         let result = (s[0].wrapping_add(s[3])).rotate_left(23).wrapping_add(s[0]);
@@ -58,6 +60,7 @@ impl Rng {
     }
 
     #[inline]
+    /// 32 random bits (the high half of [`Rng::next_u64`]).
     pub fn next_u32(&mut self) -> u32 {
         (self.next_u64() >> 32) as u32
     }
@@ -80,6 +83,11 @@ impl Rng {
         }
     }
 
+    /// True with probability `p`.
+    pub fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+
     /// A uniform random permutation of `0..n` (Fisher–Yates).
     pub fn permutation(&mut self, n: usize) -> Vec<usize> {
         let mut p: Vec<usize> = (0..n).collect();
@@ -87,6 +95,7 @@ impl Rng {
         p
     }
 
+    /// Shuffles `items` (Fisher–Yates).
     pub fn shuffle<T>(&mut self, items: &mut [T]) {
         for i in (1..items.len()).rev() {
             let j = self.below(i as u64 + 1) as usize;

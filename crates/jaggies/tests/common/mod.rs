@@ -3,7 +3,7 @@
 //! degenerate sample sets.
 #![allow(dead_code)]
 
-use jaggies::discrepancy::{check, Discrepancy, Side};
+use jaggies::discrepancy::Discrepancy;
 use jaggies::{Point, SampleSet};
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -68,13 +68,10 @@ pub fn area_left_exact(a: Point, b: Point) -> Q {
 /// The exact value |count/n − area| of a reported witness, recounting the points from scratch.
 pub fn witness_value_exact(set: &SampleSet, d: &Discrepancy) -> Q {
     let w = &d.witness;
-    let count = check::recount(w, set.points());
+    let count = w.count_in(set.points());
     assert_eq!(count, w.count, "reported count differs from the recount for {w:?}");
     let (a, b) = (w.through[0], w.through[1]);
-    let area = match w.side {
-        Side::Left => area_left_exact(a, b),
-        Side::Right => area_left_exact(b, a),
-    };
+    let area = area_left_exact(a, b);
     let value = qi(count as i64, set.len() as i64) - area;
     value.abs()
 }
@@ -86,10 +83,7 @@ pub fn assert_witness_attains(set: &SampleSet, d: &Discrepancy, context: &str) {
     let exact = witness_value_exact(set, d);
     assert_eq!(exact, exact_of(d), "{context}: the witness's value is not the reported exact value: {:?}", d.witness);
     assert_eq!(rounded(&exact).to_bits(), d.value.to_bits(), "{context}: the value is not the rounded exact value");
-    let area = match d.witness.side {
-        Side::Left => area_left_exact(d.witness.through[0], d.witness.through[1]),
-        Side::Right => area_left_exact(d.witness.through[1], d.witness.through[0]),
-    };
+    let area = area_left_exact(d.witness.through[0], d.witness.through[1]);
     assert_eq!(
         rounded(&area).to_bits(),
         d.witness.area.to_bits(),
@@ -131,30 +125,9 @@ pub fn public_vectors() -> Vec<Vector> {
         .collect()
 }
 
-/// SplitMix64: a tiny fixed-seed generator, independent of the library's own.
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed)
-    }
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    pub fn below(&mut self, n: u64) -> u64 {
-        self.next_u64() % n
-    }
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-    pub fn chance(&mut self, p: f64) -> bool {
-        self.unit() < p
-    }
-}
+/// The tests' one seeded generator: the library's own (xoshiro256++), with an explicit seed in
+/// every test.
+pub use jaggies::sampling::rng::Rng;
 
 /// The kinds of degenerate sets the property tests draw from.
 #[derive(Clone, Copy, Debug)]
@@ -288,6 +261,12 @@ pub fn shrink(points: Vec<Point>, fails: impl Fn(&[Point]) -> bool) -> Vec<Point
             None => return current,
         }
     }
+}
+
+/// The discrepancy of `set` by `algorithm`, within the default memory limit.
+pub fn by(set: &SampleSet, algorithm: jaggies::Algorithm) -> Discrepancy {
+    let options = jaggies::Options { algorithm, ..jaggies::Options::default() };
+    jaggies::discrepancy_with(set, &options, &jaggies::Quiet).expect("within the memory limit")
 }
 
 pub fn set(points: &[Point]) -> SampleSet {
@@ -445,7 +424,8 @@ pub fn assert_matches_oracle(oracle: &ExactWitness, d: &Discrepancy, context: &s
 /// margin of the keys exists for. Found by aiming lines at a key just between two integers, where
 /// the rounding of the coordinates decides which way each key rounds.
 pub fn keys_one_unit_apart_in_the_wrong_order(rng: &mut Rng) -> [Point; 3] {
-    use jaggies::predicates::{cmp_pencil_direction, pencil_half, pencil_key};
+    use jaggies::internals::pencil_key;
+    use jaggies::predicates::{cmp_pencil_direction, pencil_half};
     loop {
         let c = Point::new(0.2 + 0.3 * rng.unit(), 0.2 + 0.3 * rng.unit());
         let key = (rng.unit() * 4.0e9).floor() + 0.5;

@@ -2,6 +2,7 @@
 
 use std::fmt::Write;
 
+/// An SVG document under construction.
 pub struct Svg {
     body: String,
     width: f64,
@@ -14,18 +15,21 @@ fn escape(s: &str) -> String {
 }
 
 impl Svg {
+    /// A document of `width × height` on white.
     pub fn new(width: f64, height: f64) -> Svg {
         let mut svg = Svg { body: String::new(), width, height };
         svg.rect(0.0, 0.0, width, height, "white", "none", 0.0);
         svg
     }
 
+    /// Appends an element as written.
     pub fn raw(&mut self, element: &str) {
         self.body.push_str(element);
         self.body.push('\n');
     }
 
     #[allow(clippy::too_many_arguments)]
+    /// A rectangle.
     pub fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: &str, stroke: &str, stroke_width: f64) {
         let _ = writeln!(
             self.body,
@@ -33,6 +37,7 @@ impl Svg {
         );
     }
 
+    /// A line; `extra` holds further attributes.
     pub fn line(&mut self, a: (f64, f64), b: (f64, f64), stroke: &str, width: f64, extra: &str) {
         let _ = writeln!(
             self.body,
@@ -41,6 +46,7 @@ impl Svg {
         );
     }
 
+    /// A circle.
     pub fn circle(&mut self, c: (f64, f64), r: f64, fill: &str, stroke: &str) {
         let _ = writeln!(
             self.body,
@@ -49,6 +55,7 @@ impl Svg {
         );
     }
 
+    /// Text anchored at `at` (`start`, `middle` or `end`).
     pub fn text(&mut self, at: (f64, f64), size: f64, anchor: &str, text: &str) {
         let _ = writeln!(
             self.body,
@@ -59,6 +66,7 @@ impl Svg {
         );
     }
 
+    /// The document's text.
     pub fn finish(self) -> String {
         format!(
             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\">\n{}</svg>\n",

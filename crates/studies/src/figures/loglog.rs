@@ -1,15 +1,22 @@
 //! A log-log plot of discrepancy against n, per pattern, with reference slopes.
 
+use super::canvas::Rgb;
 use super::painter::{Anchor, Painter};
-use jaggies_raster::Rgb;
 
+/// The plot's width without the legend.
 pub const WIDTH: f64 = 900.0;
+/// The plot's height.
 pub const HEIGHT: f64 = 640.0;
 
+/// One line of the plot.
 pub struct Series {
+    /// Its legend.
     pub name: String,
+    /// `(n, value)` points.
     pub points: Vec<(f64, f64)>,
+    /// Its colour.
     pub colour: Rgb,
+    /// Dashed (the searched rows) or solid.
     pub dashed: bool,
 }
 

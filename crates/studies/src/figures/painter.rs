@@ -1,22 +1,31 @@
 //! One drawing interface for both outputs: each figure is written once, against [`Painter`], and
-//! rendered as SVG ([`super::svg::Svg`]) or PNG ([`jaggies_raster::Canvas`]).
+//! rendered as SVG ([`super::svg::Svg`]) or PNG ([`super::canvas::Canvas`]).
 
+use super::canvas::{Canvas, Rgb};
 use super::svg::Svg;
-use jaggies_raster::{Canvas, Rgb};
 
 /// Text anchoring.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Anchor {
+    /// The text starts at the point.
     Start,
+    /// The text is centred on the point.
     Middle,
+    /// The text ends at the point.
     End,
 }
 
+/// What a figure draws with.
 pub trait Painter {
+    /// A filled rectangle.
     fn rect(&mut self, x: f64, y: f64, w: f64, h: f64, fill: Rgb);
+    /// A rectangle's outline.
     fn frame(&mut self, x: f64, y: f64, w: f64, h: f64, stroke: Rgb, width: f64);
+    /// A filled polygon with the given opacity.
     fn polygon(&mut self, points: &[(f64, f64)], fill: Rgb, opacity: f64);
+    /// A line, solid or dashed.
     fn line(&mut self, a: (f64, f64), b: (f64, f64), stroke: Rgb, width: f64, dashed: bool);
+    /// A filled disc.
     fn disc(&mut self, c: (f64, f64), r: f64, fill: Rgb);
     /// Text whose baseline-ish middle is at `at.1`; `size` is the height in pixels.
     fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, colour: Rgb, text: &str);
@@ -38,6 +47,7 @@ pub fn fitted(text: &str, size: f64, width: f64) -> String {
     format!("{}...", text.chars().take(keep).collect::<String>())
 }
 
+/// A colour as CSS: `#rrggbb`.
 pub fn css(c: Rgb) -> String {
     format!("#{:02x}{:02x}{:02x}", c.0, c.1, c.2)
 }
@@ -114,5 +124,41 @@ impl Painter for Canvas {
             Anchor::End => at.0 - width,
         };
         Canvas::text(self, x.round() as i64, (at.1 - 4.0 * scale as f64).round() as i64, scale, colour, text);
+    }
+}
+
+/// The two outputs of a figure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// A raster image.
+    Png,
+    /// A vector drawing.
+    Svg,
+}
+
+impl Format {
+    /// The format a file name's extension names (`.png`, `.svg`, any case), if any.
+    pub fn of_path(path: &std::path::Path) -> Option<Format> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "png" => Some(Format::Png),
+            "svg" => Some(Format::Svg),
+            _ => None,
+        }
+    }
+}
+
+/// Draws a `width × height` figure with `draw` and returns its bytes in `format`.
+pub fn draw_figure(format: Format, width: f64, height: f64, draw: impl Fn(&mut dyn Painter)) -> Vec<u8> {
+    match format {
+        Format::Svg => {
+            let mut svg = Svg::new(width, height);
+            draw(&mut svg);
+            svg.finish().into_bytes()
+        }
+        Format::Png => {
+            let mut canvas = Canvas::new(width as usize, height as usize, Rgb::WHITE);
+            draw(&mut canvas);
+            canvas.to_png()
+        }
     }
 }

@@ -1,14 +1,16 @@
 //! A pattern in the pixel with its worst half-plane shaded.
 
+use super::canvas::Rgb;
 use super::painter::{fitted, Anchor, Painter};
-use jaggies::construct::clip_pixel_left_of;
-use jaggies::discrepancy::{check, Discrepancy, Side};
+use jaggies::construct::{clip_pixel_left_of, line_in_pixel};
+use jaggies::discrepancy::Discrepancy;
 use jaggies::sampling::layout;
 use jaggies::text::format_significant;
 use jaggies::Point;
-use jaggies_raster::Rgb;
 
+/// The figure's width.
 pub const WIDTH: f64 = 640.0;
+/// The figure's height.
 pub const HEIGHT: f64 = 720.0;
 
 /// Draws the pixel, the samples (those in the witness half-plane darker), the witness half-plane
@@ -40,10 +42,8 @@ pub fn draw(p: &mut dyn Painter, points: &[Point], d: &Discrepancy, strata: bool
         }
     }
     let w = &d.witness;
-    let (a, b) = match w.side {
-        Side::Left => (w.through[0], w.through[1]),
-        Side::Right => (w.through[1], w.through[0]),
-    };
+    // The witness is the half-plane left of its directed line.
+    let (a, b) = (w.through[0], w.through[1]);
     let (len, polygon) = clip_pixel_left_of(a, b);
     let shade: Vec<(f64, f64)> = polygon[..len].iter().map(|&q| to(q)).collect();
     let excess = w.count as f64 / d.n as f64 > w.area;
@@ -58,7 +58,7 @@ pub fn draw(p: &mut dyn Painter, points: &[Point], d: &Discrepancy, strata: bool
     // 256, at least 1.
     let radius = (4.5 * (16.0 / points.len() as f64).powf(0.25)).clamp(1.0, 4.5);
     for &q in points {
-        let inside = check::contains(w, q);
+        let inside = w.contains(q);
         p.disc(to(q), radius, if inside { Rgb::hex("#2b2b2b") } else { Rgb::hex("#3a6fb0") });
     }
     let kind = if w.closed { "closed" } else { "open" };
@@ -81,26 +81,4 @@ pub fn draw(p: &mut dyn Painter, points: &[Point], d: &Discrepancy, strata: bool
     );
     p.text((WIDTH / 2.0, y0 + size + 28.0), 15.0, Anchor::Middle, Rgb::BLACK, &first);
     p.text((WIDTH / 2.0, y0 + size + 50.0), 15.0, Anchor::Middle, Rgb::GREY, &second);
-}
-
-/// The part of the line through `a` and `b` inside the pixel, for drawing (Liang–Barsky clipping of
-/// the parameter range; a construction, decides nothing).
-pub fn line_in_pixel(a: Point, b: Point) -> Option<(Point, Point)> {
-    let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
-    for (p, q) in [(-dx, a.x), (dx, 1.0 - a.x), (-dy, a.y), (dy, 1.0 - a.y)] {
-        if p == 0.0 {
-            if q < 0.0 {
-                return None;
-            }
-        } else {
-            let t = q / p;
-            if p < 0.0 {
-                t0 = t0.max(t);
-            } else {
-                t1 = t1.min(t);
-            }
-        }
-    }
-    (t0 <= t1).then(|| (Point::new(a.x + t0 * dx, a.y + t0 * dy), Point::new(a.x + t1 * dx, a.y + t1 * dy)))
 }

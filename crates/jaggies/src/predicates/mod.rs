@@ -17,7 +17,7 @@
 //!    than the bound, its sign is the exact sign. Almost every call on generic input ends here.
 //! 2. **Exact.** Otherwise the determinant is expanded into six products of input coordinates,
 //!    `ax·by − ax·cy + bx·cy − bx·ay + cx·ay − cx·by`, and summed *exactly* in a fixed-point
-//!    two's-complement integer ([`ExactSum`]). Every finite double is `±m·2^e` with an integer
+//!    two's-complement integer (`ExactSum`). Every finite double is `±m·2^e` with an integer
 //!    `m < 2^53` and `e ≥ −1074`, so each product is an integer `< 2^106` times a power of two and
 //!    the sum is exact integer arithmetic. No floating-point operation takes part, hence there is
 //!    nothing to underflow or overflow: this is what keeps `1e-300` and `5e-324` exact, where the
@@ -26,23 +26,31 @@
 //!
 //! *Complexity.* The filter is a handful of flops. The exact stage touches
 //! `(e_max − e_min + 170) / 64` limbs, a few for coordinates of similar magnitude and at most
-//! [`ExactSum::LIMBS`] for the widest possible spread of exponents.
+//! `ExactSum::LIMBS` for the widest possible spread of exponents.
 //!
 //! *Invariants.* Callers never test the sign of a floating-point construction (an intersection point,
 //! an area) to make a decision; they call a function of this module on input coordinates (or on exact
 //! boundary points such as `2·px − 1`, which are representable).
 
+pub(crate) mod internal;
+
 use std::cmp::Ordering;
-use wide::i32x8;
+
+pub(crate) use internal::{
+    biased_pencil_key, cmp_pencil_keys, cmp_pencil_keys_x8, lex_key, orient2d_exact, pencil_key, pencil_key_of_folded,
+};
 
 /// A point of the plane with `f64` coordinates.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Point {
+    /// The horizontal coordinate.
     pub x: f64,
+    /// The vertical coordinate.
     pub y: f64,
 }
 
 impl Point {
+    /// The point `(x, y)`.
     pub const fn new(x: f64, y: f64) -> Point {
         Point { x, y }
     }
@@ -51,13 +59,17 @@ impl Point {
 /// The exact sign of a real number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Sign {
+    /// Below zero.
     Negative,
+    /// Exactly zero.
     Zero,
+    /// Above zero.
     Positive,
 }
 
 impl Sign {
     #[inline]
+    /// The sign of the negated number.
     pub fn reversed(self) -> Sign {
         match self {
             Sign::Negative => Sign::Positive,
@@ -87,6 +99,7 @@ impl Sign {
     }
 
     #[inline]
+    /// The sign of `a − b` from the ordering of `a` and `b`.
     pub fn from_ordering(o: Ordering) -> Sign {
         match o {
             Ordering::Less => Sign::Negative,
@@ -127,7 +140,8 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Sign {
     let det_right = acy * bcx;
     let det = det_left - det_right;
     let bound = CCW_ERRBOUND_A * (det_left.abs() + det_right.abs()) + UNDERFLOW_GUARD;
-    // `!(x <= y)` rather than `x > y` so that a NaN from overflowing input falls through.
+    // For huge inputs the filter overflows: a NaN or infinite determinant fails this comparison
+    // (`NaN > x` and `∞ > ∞` are false) and falls through to the exact stage, which cannot overflow.
     if det.abs() > bound {
         return Sign::of_filtered(det);
     }
@@ -138,18 +152,6 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Sign {
         return Sign::Zero;
     }
     orient2d_exact(a, b, c)
-}
-
-/// The exact stage of [`orient2d`], public so that tests can exercise it directly.
-pub fn orient2d_exact(a: Point, b: Point, c: Point) -> Sign {
-    sign_of_sum_of_products(&[
-        (a.x, b.y, false),
-        (a.x, c.y, true),
-        (b.x, c.y, false),
-        (b.x, a.y, true),
-        (c.x, a.y, false),
-        (c.x, b.y, true),
-    ])
 }
 
 /// The exact sign of `Σ ± xᵢ·yᵢ` where each term is `(xᵢ, yᵢ, negated)`. At most 16 terms.
@@ -202,7 +204,8 @@ fn decompose(x: f64) -> (u64, i32, bool) {
 
 /// A fixed-point two's-complement accumulator wide enough for any sum of products of two finite
 /// doubles: products span exponents `−2148 ..= 1942` with 106-bit mantissas, so
-/// `4090 + 106 + 16` bits (16 terms of carry) fit in 66 limbs.
+/// `4090 + 106 + 5` bits (16 terms of carry) and a sign bit, with up to 63 bits of in-limb offset:
+/// 68 limbs ([`ExactSum::LIMBS`]).
 struct ExactSum {
     limbs: [u64; ExactSum::LIMBS],
     /// Limbs in use; the rest are sign extension.
@@ -266,16 +269,6 @@ pub fn cmp_lex(a: Point, b: Point) -> Ordering {
     cmp_f64(a.x, b.x).then(cmp_f64(a.y, b.y))
 }
 
-/// A key whose integer order is the lexicographic order of points of the pixel (`x`, then `y`).
-///
-/// Precondition: coordinates are non-negative with no `-0.0` (as [`crate::SampleSet`] guarantees):
-/// the bit patterns of non-negative doubles order like the numbers.
-#[inline]
-pub fn lex_key(p: Point) -> u128 {
-    debug_assert!(p.x.is_sign_positive() && p.y.is_sign_positive(), "lex_key needs non-negative coordinates");
-    (p.x.to_bits() as u128) << 64 | p.y.to_bits() as u128
-}
-
 /// Order of finite doubles (`-0.0 == 0.0`).
 #[inline]
 pub fn cmp_f64(a: f64, b: f64) -> Ordering {
@@ -318,79 +311,6 @@ pub fn cmp_pencil_direction(centre: Point, q1: Point, half1: Sign, q2: Point, ha
     // line comes after q1's counter-clockwise.
     let s = orient2d(centre, q1, q2).times(half1).times(half2);
     s.reversed().as_ordering()
-}
-
-/// Fixed-point pseudo-angle of the folded direction of the line `centre–q` (`half` is
-/// [`pencil_half`]`(centre, q)`), increasing with the angle over `(−π/2, π/2]`: a sorting key, and
-/// with [`cmp_pencil_keys`] a certified filter for [`cmp_pencil_direction`].
-///
-/// Precondition: both points lie in `[0, 1]²` (so differences neither overflow nor lose more than
-/// a relative `ε = 2^-53`), and `q ≠ centre`.
-///
-/// Error analysis. With the folded direction `(dx, dy)`, `dx ≥ 0`, the pseudo-angle
-/// `t = dy / (dx + |dy|) ∈ (−1, 1]` is a strictly increasing function of the angle `θ` with
-/// `|dt/dθ| ≤ 1`. The two rounded differences turn the direction by at most `ε`; the sum and the
-/// division add a relative `2ε`, `t + 1` an absolute `ε`: the computed `t` is within `4ε + O(ε²)` of
-/// the exact one (subnormal differences are exact, and a subnormal quotient errs by `2^-1075`).
-/// Scaled by `2^31 − 1` (one more rounding) and rounded to an integer, the key `K` of an exact value
-/// `T` lies within `1/2 + 10⁻⁵` units of it. Hence `K₂ ≥ K₁ + 2` implies `T₂ − T₁ > 0`.
-#[inline]
-pub fn pencil_key(centre: Point, q: Point, half: Sign) -> u32 {
-    debug_assert!(
-        (0.0..=1.0).contains(&centre.x)
-            && (0.0..=1.0).contains(&centre.y)
-            && (0.0..=1.0).contains(&q.x)
-            && (0.0..=1.0).contains(&q.y),
-        "pencil_key needs points of the pixel"
-    );
-    // Folding negates (exactly) when q is before the centre: a multiplication rather than a branch,
-    // because which half a point falls in is a coin toss that a predictor loses half the time.
-    let fold = if half == Sign::Positive { 1.0 } else { -1.0 };
-    pencil_key_of_folded((q.x - centre.x) * fold, (q.y - centre.y) * fold)
-}
-
-/// [`pencil_key`] from the folded direction itself, `(dx, dy) = ±(q − centre)` with both differences
-/// rounded as there (the error analysis above covers exactly this input). For loops that keep the
-/// coordinates in separate arrays, so that the keys of many lines are computed side by side.
-#[inline]
-pub fn pencil_key_of_folded(dx: f64, dy: f64) -> u32 {
-    let t = dy / (dx + dy.abs());
-    // (t + 1)·(2^31 − 1) ∈ [0, 2^32 − 2]; adding 2^52 rounds it to the nearest integer, which then
-    // sits in the low 32 bits of the mantissa: one addition instead of a saturating conversion.
-    let scaled = (t + 1.0) * 2147483647.0 + 4503599627370496.0;
-    scaled.to_bits() as u32
-}
-
-/// The order of two directions from their [`pencil_key`]s when the keys decide it (they differ by
-/// at least 2 units), `None` when only [`cmp_pencil_direction`] can.
-#[inline]
-pub fn cmp_pencil_keys(k1: u32, k2: u32) -> Option<Ordering> {
-    if k1 as u64 + 2 <= k2 as u64 {
-        Some(Ordering::Less)
-    } else if k2 as u64 + 2 <= k1 as u64 {
-        Some(Ordering::Greater)
-    } else {
-        None
-    }
-}
-
-/// A [`pencil_key`] with its sign bit flipped, as `i32`: signed comparison orders these as unsigned
-/// comparison orders the keys, and signed comparison is what vector units have. At most `2^31 − 2`.
-#[inline]
-pub fn biased_pencil_key(key: u32) -> i32 {
-    (key ^ 0x8000_0000) as i32
-}
-
-/// [`cmp_pencil_keys`]`(other, keys[t])` for eight keys at once, all biased ([`biased_pencil_key`]),
-/// for loops that compare one direction with many: the masks (−1 where true) of the lanes where
-/// `other`'s direction is certainly earlier (`Some(Less)`) and certainly later (`Some(Greater)`).
-/// Where neither, only [`cmp_pencil_direction`] can decide.
-#[inline]
-pub fn cmp_pencil_keys_x8(other: i32, keys: i32x8) -> (i32x8, i32x8) {
-    // Biased keys are at most 2^31 − 2: `+ 1` cannot overflow.
-    let earlier = keys.simd_gt(i32x8::splat(other + 1)); // other ≤ key − 2
-    let later = i32x8::splat(other).simd_gt(keys + i32x8::ONE); // other ≥ key + 2
-    (earlier, later)
 }
 
 /// The order of the directions of two directed lines `a1 → b1` and `a2 → b2`, each folded into

@@ -15,10 +15,8 @@ pub fn arrangement_svg(arrangement: &Arrangement, levels: &Levels, points: &[Poi
     let mut svg = Svg::new(2.0 * panel + 3.0 * margin + 70.0, panel + top + margin + 10.0);
     let lines = arrangement.lines();
     let crossings: Vec<(Point, u32)> = arrangement
-        .vertex_kinds()
-        .iter()
-        .enumerate()
-        .filter_map(|(v, k)| match *k {
+        .crossings()
+        .filter_map(|v| match arrangement.vertex_kind(v) {
             VertexKind::Crossing(a, b) => Some((crossing(lines[a as usize], lines[b as usize]), levels.level(v))),
             _ => None,
         })
