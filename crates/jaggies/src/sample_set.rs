@@ -30,6 +30,8 @@ pub enum SampleSetError {
     NotFinite {
         /// The point's position in the input, from 0.
         index: usize,
+        /// `'x'` or `'y'`.
+        axis: char,
         /// The coordinate.
         value: f64,
     },
@@ -48,11 +50,11 @@ impl fmt::Display for SampleSetError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             SampleSetError::Empty => write!(f, "the sample set is empty: at least one point is needed"),
-            SampleSetError::NotFinite { index, value } => {
-                write!(f, "point {}: coordinate {value} is not a finite number", index + 1)
+            SampleSetError::NotFinite { index, axis, value } => {
+                write!(f, "point {}: {axis} = {} is not a finite number", index + 1, Short(*value))
             }
             SampleSetError::OutOfPixel { index, axis, value } => {
-                write!(f, "point {}: {axis} = {value} is outside the pixel [0, 1]", index + 1)
+                write!(f, "point {}: {axis} = {} is outside the pixel [0, 1]", index + 1, Short(*value))
             }
         }
     }
@@ -60,10 +62,21 @@ impl fmt::Display for SampleSetError {
 
 impl std::error::Error for SampleSetError {}
 
+/// A double as the shortest text that reads back to it, with an exponent when that is shorter
+/// (`-1e-300`, not three hundred zeros) and no `.0` on integers (`2`, as the user wrote it).
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let text = format!("{:?}", self.0);
+        f.write_str(text.strip_suffix(".0").unwrap_or(&text))
+    }
+}
+
 /// Checks one coordinate; shared by [`SampleSet::new`] and the text reader, which reports the line.
 pub(crate) fn check_coordinate(index: usize, axis: char, value: f64) -> Result<f64, SampleSetError> {
     if !value.is_finite() {
-        return Err(SampleSetError::NotFinite { index, value });
+        return Err(SampleSetError::NotFinite { index, axis, value });
     }
     if !(0.0..=1.0).contains(&value) {
         return Err(SampleSetError::OutOfPixel { index, axis, value });
@@ -200,5 +213,23 @@ impl Distinct {
 
     pub(crate) fn len(&self) -> usize {
         self.points.len()
+    }
+}
+
+#[cfg(test)]
+mod message_tests {
+    use super::*;
+
+    /// Regression: a tiny coordinate was printed with three hundred zeros.
+    #[test]
+    fn messages_print_coordinates_as_the_shortest_text() {
+        let message = |x: f64| SampleSet::from_xy(&[[0.5, 0.5], [x, 0.5]]).unwrap_err().to_string();
+        assert_eq!(message(-1e-300), "point 2: x = -1e-300 is outside the pixel [0, 1]");
+        assert_eq!(message(2.0), "point 2: x = 2 is outside the pixel [0, 1]");
+        assert_eq!(message(1.5), "point 2: x = 1.5 is outside the pixel [0, 1]");
+        assert_eq!(message(f64::NAN), "point 2: x = NaN is not a finite number");
+        assert_eq!(message(f64::NEG_INFINITY), "point 2: x = -inf is not a finite number");
+        let y = SampleSet::from_xy(&[[0.5, 1.0 + f64::EPSILON]]).unwrap_err().to_string();
+        assert_eq!(y, "point 1: y = 1.0000000000000002 is outside the pixel [0, 1]");
     }
 }

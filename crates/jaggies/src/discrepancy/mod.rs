@@ -213,14 +213,7 @@ pub fn discrepancy(set: &SampleSet) -> Discrepancy {
 /// ```
 pub fn discrepancy_with(set: &SampleSet, options: &Options, progress: &dyn Progress) -> Result<Discrepancy, Error> {
     crate::parallel::with_threads(options.threads, || match options.algorithm {
-        Algorithm::Brute => {
-            let d = brute::discrepancy(set);
-            if progress.advance(set.len() as u64) {
-                Ok(d)
-            } else {
-                Err(Error::Cancelled)
-            }
-        }
+        Algorithm::Brute => Ok(brute::discrepancy_with_progress(set, progress)?),
         Algorithm::Angular => Ok(angular::discrepancy_with_progress(set, progress)?),
         Algorithm::Arrangement => arrangement::discrepancy_with_progress(set, options.memory_limit, progress),
     })?
