@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Every test of the project, as CI runs it (`.ci/run` runs exactly this): formatting, lints, the
-# documentation (no warnings, no broken links), and the Rust tests, doctests included.
+# documentation (no warnings, no broken links), the Rust tests, doctests included, and the Python
+# package's tests, doctests and benchmarks (each benchmark run once), in a virtual environment of
+# its own (target/venv) with its packages from PyPI.
 set -euo pipefail
 cd "$(dirname "$0")"
 # The linters are rustup components; a toolchain from rustup may lack them (a no-op when present).
@@ -15,3 +17,18 @@ RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 # stable toolchain so that they cannot fall behind the library.
 cargo check --manifest-path fuzz/Cargo.toml --quiet
 cargo test --workspace
+# Python: the package installed with the README's command, then tested against the command line.
+PYTHON=${PYTHON:-python3}
+VENV=target/venv
+if [ ! -x "$VENV/bin/python" ]; then
+    "$PYTHON" -m venv "$VENV" || { echo "test.sh: cannot create a virtual environment with $PYTHON (python3 -m venv)" >&2; exit 1; }
+fi
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check -r crates/python/requirements-test.txt
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check ./crates/python
+cargo build -q -p jaggies-cli
+(
+    cd crates/python
+    export JAGGIES_CLI="$PWD/../../target/debug/jaggies" MPLBACKEND=Agg
+    ../../target/venv/bin/python -m pytest -q -p no:cacheprovider tests benchmarks --benchmark-disable
+    ../../target/venv/bin/python -m pytest -q -p no:cacheprovider --doctest-modules --pyargs jaggies
+)

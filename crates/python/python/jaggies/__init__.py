@@ -1,0 +1,354 @@
+"""Jaggies: the exact half-plane discrepancy of supersampling patterns.
+
+The pixel is the unit square; a sample is an ``(n, 2)`` array of points in ``[0, 1]``, as in
+``scipy.stats.qmc``. :func:`discrepancy` gives the half-plane discrepancy: over every straight
+edge through the pixel, the largest gap between the area its half-plane covers and the fraction
+of samples it holds. The value is exact, correctly rounded to the nearest double, and equal bit
+for bit to what the ``jaggies`` command line prints.
+
+>>> import jaggies
+>>> points = jaggies.sample("hammersley", 16)
+>>> jaggies.discrepancy(points)
+0.185546875
+>>> jaggies.halfplane(points).exact
+Fraction(95, 512)
+
+The compiled core is the Rust library ``jaggies``; this package converts arguments (``seed`` and
+``rng``, ``workers``, ``progress``) and calls it. :mod:`jaggies.qmc` has ``scipy.stats.qmc``
+engines for every pattern; :func:`plot` draws a pattern with its worst half-plane.
+"""
+
+from __future__ import annotations
+
+import numbers
+import sys
+from typing import Any, Callable, Optional, Tuple, Union
+
+import numpy as np
+
+from . import _jaggies
+from ._jaggies import Evaluator, InternalError, Result, Witness, __version__
+
+__all__ = [
+    "Evaluator",
+    "InternalError",
+    "Result",
+    "Witness",
+    "__version__",
+    "algorithms",
+    "discrepancy",
+    "halfplane",
+    "kinds",
+    "measures",
+    "optimize",
+    "plot",
+    "sample",
+    "search",
+    "strata",
+]
+
+#: A seed: an integer (any, negative ones too: -1 is 2**64 - 1, as on the command line), or a
+#: ``numpy.random.Generator`` a seed is drawn from.
+SeedLike = Union[int, np.integer, np.random.Generator]
+#: ``True`` for a progress bar (tqdm when installed), or a callable receiving units done.
+ProgressLike = Union[bool, Callable[[int], Any], None]
+
+_MEASURES = ("halfplane",)
+
+
+def measures() -> list[str]:
+    """The measures :func:`discrepancy` computes, by the names its ``method`` takes.
+
+    >>> jaggies.measures()
+    ['halfplane']
+    """
+    return list(_MEASURES)
+
+
+def kinds() -> list[str]:
+    """The pattern generators, by the names :func:`sample` and the command line take.
+
+    >>> "jittered" in jaggies.kinds()
+    True
+    """
+    return _jaggies.kinds()
+
+
+def algorithms() -> list[str]:
+    """The exact algorithms of :func:`halfplane`; all give the same result, bit for bit.
+
+    >>> jaggies.algorithms()
+    ['brute', 'angular', 'arrangement']
+    """
+    return _jaggies.algorithms()
+
+
+def strata(n: int) -> Tuple[int, int]:
+    """The ``(rows, columns)`` the stratified patterns lay ``n`` points out in: the most square.
+
+    >>> jaggies.strata(12)
+    (3, 4)
+    """
+    return _jaggies.strata(_count("n", n))
+
+
+def _seed(seed: Optional[SeedLike], rng: Optional[SeedLike] = None, default: int = 0) -> int:
+    """A 64-bit seed from a ``seed``/``rng`` argument (an int or a numpy Generator)."""
+    if seed is not None and rng is not None:
+        raise ValueError("seed and rng: give one of them, not both")
+    value = rng if rng is not None else seed
+    if value is None:
+        return default
+    if isinstance(value, np.random.Generator):
+        return int(value.integers(0, 2**64, dtype=np.uint64))
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"seed: expected an integer or a numpy.random.Generator, got {type(value).__name__}")
+    return int(value) % 2**64
+
+
+def _count(name: str, value: Any) -> int:
+    """A non-negative integer argument, or a clear error."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name}: expected an integer, got {type(value).__name__}")
+    if value < 0:
+        raise ValueError(f"{name}: must not be negative, got {value}")
+    return int(value)
+
+
+def _workers(workers: Optional[int]) -> Optional[int]:
+    if workers is None:
+        return None
+    if isinstance(workers, (bool, np.bool_)) or not isinstance(workers, numbers.Integral):
+        raise TypeError(f"workers: expected an integer, got {type(workers).__name__}")
+    return int(workers)
+
+
+def _progress(progress: ProgressLike, total: int, what: str) -> Tuple[Optional[Callable[[int], Any]], Callable[[], None]]:
+    """A callable receiving units done, and one closing the bar."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if progress is True:
+        try:
+            from tqdm.auto import tqdm
+        except ImportError:
+            return _TextBar(total, what), lambda: print(file=sys.stderr)
+        bar = tqdm(total=total, desc=what, unit="")
+        return bar.update, bar.close
+    if callable(progress):
+        return progress, lambda: None
+    raise TypeError(f"progress: expected True, False or a callable, got {type(progress).__name__}")
+
+
+class _TextBar:
+    """A progress line on stderr, for when tqdm is not installed."""
+
+    def __init__(self, total: int, what: str) -> None:
+        self.total, self.done, self.what = max(total, 1), 0, what
+
+    def __call__(self, units: int) -> None:
+        self.done += units
+        print(f"\r{self.what}: {100 * self.done // self.total}%", end="", file=sys.stderr, flush=True)
+
+
+def halfplane(
+    sample: Any,
+    *,
+    algorithm: str = "angular",
+    workers: Optional[int] = -1,
+    memory_limit: Optional[int] = None,
+    progress: ProgressLike = False,
+) -> Result:
+    """The exact half-plane discrepancy of a sample, with a half-plane attaining it.
+
+    Parameters
+    ----------
+    sample : array_like, shape (n, 2)
+        The points, every coordinate in ``[0, 1]``; duplicates count with multiplicity.
+    algorithm : {"angular", "arrangement", "brute"}
+        ``angular`` (O(n² log n) time, O(n) memory), ``arrangement`` (O(n²) time and memory)
+        or ``brute`` (O(n³), the oracle). All give the same result, bit for bit.
+    workers : int, optional
+        Threads: -1 (the default) for all cores. The result never depends on it.
+    memory_limit : int, optional
+        Bytes the arrangement may use (default 4 GiB; it also refuses more than is free).
+    progress : bool or callable, optional
+        ``True`` shows a progress bar (tqdm if installed); a callable receives units done.
+
+    Returns
+    -------
+    Result
+        ``.value`` (the exact value, correctly rounded), ``.exact`` (a ``Fraction``), ``.n``,
+        ``.algorithm``, ``.seconds`` and ``.witness``; ``.to_dict()`` gives the command line's
+        JSON keys.
+
+    Raises
+    ------
+    ValueError
+        A sample that is not an ``(n, 2)`` array of finite numbers in ``[0, 1]``, or empty; an
+        unknown algorithm; a set too large for the arrangement's memory.
+
+    Examples
+    --------
+    The 2 × 2 grid: the first worst half-plane (in the documented order) is the closed one
+    below its anti-diagonal, holding 3 of the 4 points in half the pixel.
+
+    >>> r = jaggies.halfplane([[0.25, 0.25], [0.25, 0.75], [0.75, 0.25], [0.75, 0.75]])
+    >>> r.value, r.exact, r.witness.count, r.witness.closed
+    (0.25, Fraction(1, 4), 3, True)
+    >>> r.witness.through
+    array([[0.25, 0.75],
+           [0.75, 0.25]])
+    """
+    bar, close = _progress(progress, _rows(sample), f"{algorithm}")
+    try:
+        return _jaggies.halfplane(sample, algorithm, _workers(workers), memory_limit, bar)
+    finally:
+        close()
+
+
+def _rows(sample: Any) -> int:
+    shape = getattr(sample, "shape", None)
+    if shape:
+        return int(shape[0])
+    try:
+        return len(sample)
+    except TypeError:
+        return 0
+
+
+def discrepancy(sample: Any, *, method: str = "halfplane", workers: Optional[int] = -1) -> float:
+    """A discrepancy of a sample, by the name of the measure (see :func:`measures`).
+
+    Parameters
+    ----------
+    sample : array_like, shape (n, 2)
+        The points, every coordinate in ``[0, 1]``.
+    method : str
+        ``"halfplane"``: the exact half-plane discrepancy, correctly rounded.
+    workers : int, optional
+        Threads: -1 (the default) for all cores. The value never depends on it.
+
+    Examples
+    --------
+    >>> jaggies.discrepancy([[0.1, 0.6], [0.8, 0.6]])
+    0.6
+    """
+    if method == "halfplane":
+        return halfplane(sample, workers=workers).value
+    raise ValueError(f"method: unknown measure {method!r} (expected one of: {', '.join(_MEASURES)})")
+
+
+def sample(kind: str, n: int, *, seed: Optional[SeedLike] = None, rng: Optional[SeedLike] = None) -> np.ndarray:
+    """``n`` points of a pattern, as an ``(n, 2)`` float64 array; the same as ``jaggies sample``.
+
+    Parameters
+    ----------
+    kind : str
+        One of :func:`kinds`.
+    n : int
+        Number of points.
+    seed, rng : int or numpy.random.Generator, optional
+        The seed (default 0, as on the command line); the deterministic kinds ignore it.
+
+    Examples
+    --------
+    >>> jaggies.sample("grid", 4)
+    array([[0.25, 0.25],
+           [0.75, 0.25],
+           [0.25, 0.75],
+           [0.75, 0.75]])
+    """
+    return _jaggies.sample(kind, _count("n", n), _seed(seed, rng))
+
+
+def search(
+    kind: str,
+    n: int,
+    candidates: int,
+    *,
+    seed: Optional[SeedLike] = None,
+    rng: Optional[SeedLike] = None,
+    workers: Optional[int] = -1,
+    progress: ProgressLike = False,
+) -> Tuple[np.ndarray, Result]:
+    """The best of ``candidates`` sets of ``kind``, by exact discrepancy; as ``jaggies search``.
+
+    Returns ``(points, result)``; ``result.evaluations`` is ``candidates``. The same seed gives
+    the same set whatever ``workers`` is.
+
+    Examples
+    --------
+    >>> points, result = jaggies.search("jittered", 16, 100, seed=1)
+    >>> points.shape, result.evaluations
+    ((16, 2), 100)
+    >>> result.value < jaggies.discrepancy(jaggies.sample("jittered", 16, seed=1))
+    True
+    """
+    candidates = _count("candidates", candidates)
+    bar, close = _progress(progress, candidates, f"best of {candidates}")
+    try:
+        return _jaggies.search(kind, _count("n", n), candidates, _seed(seed, rng), _workers(workers), bar)
+    finally:
+        close()
+
+
+def optimize(
+    n: Optional[int] = None,
+    *,
+    start: Any = None,
+    kind: Optional[str] = None,
+    evaluations: int,
+    seed: Optional[SeedLike] = None,
+    rng: Optional[SeedLike] = None,
+    workers: Optional[int] = -1,
+    progress: ProgressLike = False,
+) -> Tuple[np.ndarray, Result]:
+    """Improves a set by simulated annealing on its exact discrepancy; as ``jaggies optimize``.
+
+    Start from ``start`` (an ``(n, 2)`` array) or from ``sample(kind, n, seed=seed)``; spend
+    ``evaluations`` exact evaluations. Returns ``(points, result)``.
+
+    Examples
+    --------
+    >>> points, result = jaggies.optimize(12, kind="random", evaluations=400, seed=7)
+    >>> result.value < jaggies.discrepancy(jaggies.sample("random", 12, seed=7))
+    True
+    """
+    seed = _seed(seed, rng)
+    if (start is None) == (kind is None):
+        raise ValueError("start, kind: give a start, start=POINTS or kind=KIND (and n), and not both")
+    if start is None:
+        if n is None:
+            raise ValueError("n: the number of points is needed with kind")
+        start = _jaggies.sample(kind, _count("n", n), seed)
+    elif n is not None and _rows(start) != n:
+        raise ValueError(f"n: the start has {_rows(start)} points, not {n}")
+    evaluations = _count("evaluations", evaluations)
+    bar, close = _progress(progress, evaluations, f"optimising ({evaluations} evaluations)")
+    try:
+        return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar)
+    finally:
+        close()
+
+
+def plot(sample: Any, ax: Any = None, *, witness: bool = True, strata: bool = False) -> Any:
+    """Draws a pattern in the pixel with its worst half-plane shaded (needs matplotlib).
+
+    Parameters
+    ----------
+    sample : array_like, shape (n, 2)
+        The points.
+    ax : matplotlib Axes, optional
+        Where to draw; a new figure's axes by default.
+    witness : bool
+        Shade the half-plane attaining the discrepancy and give the value in the title.
+    strata : bool
+        Draw the strata of the stratified patterns (:func:`strata`).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    from ._plot import plot as _plot
+
+    return _plot(sample, ax, witness=witness, strata=strata)

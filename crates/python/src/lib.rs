@@ -1,0 +1,662 @@
+//! `jaggies._jaggies`: the Python extension of Jaggies, a thin layer over the library.
+//!
+//! # Design note
+//!
+//! *What.* The compiled half of the Python package `jaggies` (its Python half, in
+//! `python/jaggies`, turns `seed`/`rng`/`progress` arguments into plain values, and holds the
+//! `qmc` engines and the plot). Everything this file does is converting and reporting: numpy
+//! arrays to points, the library's typed errors to Python exceptions, results to Python objects.
+//! The computations are the library's, called exactly as the command line calls them, so the
+//! values are the command line's, bit for bit.
+//!
+//! *Arrays in.* A C-contiguous `float64` `(n, 2)` array is read in place (no numpy conversion);
+//! any other array-like goes through `numpy.asarray(sample, dtype=float64)` first. The points are
+//! then checked as the library checks every sample set, and a bad one raises `ValueError` with the
+//! library's message, prefixed by the argument's name (`sample: point 3: x = 1.5 is outside the
+//! pixel [0, 1]`).
+//!
+//! *The GIL, Ctrl-C and progress.* Short calls (at most `INLINE_MAX_POINTS` points) run in the
+//! calling thread with the GIL released. Longer ones run on a worker thread while the calling
+//! thread waits with the GIL released, waking every `WATCH_INTERVAL` to run Python's signal
+//! handlers (`KeyboardInterrupt` on Ctrl-C) and to pass the units done since the last wake to the
+//! `progress` callable. Either of them raising sets the flag the library's [`Progress`] reads, the
+//! library stops within one unit of work (a centre's sweep, a candidate), and the exception is
+//! raised once the worker has returned. So another Python thread runs while one computes, and
+//! Ctrl-C stops a long computation within a fraction of a second.
+//!
+//! *Panics.* A panic in the library (a bug: the library has none by design) is caught at this
+//! boundary and raised as `jaggies.InternalError`, never unwinding into the interpreter.
+//!
+//! *Complexity.* The library's; the layer adds one copy of the points (`O(n)`) and, for watched
+//! calls, one thread start (tens of microseconds).
+#![forbid(unsafe_code)]
+
+use jaggies::discrepancy::{discrepancy_with, Algorithm, Options};
+use jaggies::sampling::{generate, layout, Kind};
+use jaggies::search::{candidate_seed, BestOf, Found, Optimize};
+use jaggies::{Discrepancy, Error, Point, Progress, SampleSet};
+use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::PyDict;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+pyo3::create_exception!(
+    jaggies,
+    InternalError,
+    PyRuntimeError,
+    "A bug in Jaggies (an internal error, such as a panic of the Rust library): please report it."
+);
+
+/// Calls on at most this many points run in the calling thread (a few milliseconds at most, so
+/// Ctrl-C waits no longer); larger ones run watched (see the design note).
+const INLINE_MAX_POINTS: usize = 256;
+
+/// How often a waiting call runs Python's signal handlers and reports progress.
+const WATCH_INTERVAL: Duration = Duration::from_millis(40);
+
+// ---------------------------------------------------------------------------------------------
+// Arrays in and out.
+
+/// numpy's `asarray`, looked up once.
+fn numpy_asarray(py: Python<'_>) -> PyResult<&Bound<'_, PyAny>> {
+    static ASARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+    ASARRAY.get_or_try_init(py, || Ok::<_, PyErr>(py.import("numpy")?.getattr("asarray")?.unbind())).map(|f| f.bind(py))
+}
+
+/// Reads an `(n, 2)` array-like of coordinates named `name` into `out` (cleared first), without
+/// checking the values (the library does).
+fn read_points(name: &str, sample: &Bound<'_, PyAny>, out: &mut Vec<Point>) -> PyResult<()> {
+    out.clear();
+    if let Ok(array) = sample.cast::<PyArray2<f64>>() {
+        return read_array(
+            name,
+            &array.try_readonly().map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?,
+            out,
+        );
+    }
+    let py = sample.py();
+    let kwargs = PyDict::new(py);
+    kwargs.set_item("dtype", "float64")?;
+    let converted = numpy_asarray(py)?.call((sample,), Some(&kwargs)).map_err(|e| {
+        let kind = e.get_type(py).name().map(|n| n.to_string()).unwrap_or_default();
+        PyTypeError::new_err(format!(
+            "{name}: expected an (n, 2) array of coordinates, got something numpy cannot read as numbers ({kind}: {})",
+            e.value(py)
+        ))
+    })?;
+    match converted.cast::<PyArray2<f64>>() {
+        Ok(array) => read_array(name, &array.readonly(), out),
+        Err(_) => {
+            let shape: Vec<usize> = converted.getattr("shape")?.extract()?;
+            if shape.iter().product::<usize>() == 0 {
+                // `[]` is an empty sample set, whatever its shape says.
+                return Ok(());
+            }
+            Err(shape_error(name, &shape))
+        }
+    }
+}
+
+fn shape_error(name: &str, shape: &[usize]) -> PyErr {
+    let shape = match shape {
+        [one] => format!("({one},)"),
+        _ => format!("({})", shape.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", ")),
+    };
+    PyValueError::new_err(format!("{name}: expected an (n, 2) array of points (x, y), got shape {shape}"))
+}
+
+fn read_array(name: &str, array: &PyReadonlyArray2<'_, f64>, out: &mut Vec<Point>) -> PyResult<()> {
+    let shape = array.shape();
+    if shape[1] != 2 && shape[0] != 0 {
+        return Err(shape_error(name, shape));
+    }
+    // C-contiguous: read in place. (`as_slice` also accepts Fortran order, whose flat data is
+    // column by column: hence the explicit check.)
+    match array.as_slice() {
+        Ok(flat) if array.is_c_contiguous() => out.extend(flat.chunks_exact(2).map(|xy| Point::new(xy[0], xy[1]))),
+        // Fortran order, strided views: row by row.
+        _ => out.extend(array.as_array().rows().into_iter().map(|row| Point::new(row[0], row[1]))),
+    }
+    Ok(())
+}
+
+/// A sample set from an array-like, or `ValueError` with the library's message.
+fn sample_set(name: &str, sample: &Bound<'_, PyAny>) -> PyResult<SampleSet> {
+    let mut points = Vec::new();
+    read_points(name, sample, &mut points)?;
+    SampleSet::new(points).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
+}
+
+/// Points as a new `(n, 2)` float64 array.
+fn points_array<'py>(py: Python<'py>, points: &[Point]) -> Bound<'py, PyArray2<f64>> {
+    let flat: Vec<f64> = points.iter().flat_map(|p| [p.x, p.y]).collect();
+    numpy::ndarray::Array2::from_shape_vec((points.len(), 2), flat)
+        .map(|a| numpy::IntoPyArray::into_pyarray(a, py))
+        .expect("n × 2 values make an (n, 2) array")
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors.
+
+/// The Python exception for a library error: bad input is `ValueError`, as exit code 2 is on the
+/// command line. Argument names are the Python ones (`threads` is `workers` here).
+fn python_error(error: Error) -> PyErr {
+    match error {
+        Error::InvalidArgument { name: "threads", message } => PyValueError::new_err(format!("workers: {message}")),
+        Error::SampleSet(e) => PyValueError::new_err(format!("sample: {e}")),
+        Error::System(message) => PyRuntimeError::new_err(message),
+        // Only the watch cancels, and it raises its own exception instead.
+        Error::Cancelled => InternalError::new_err("cancelled without a cause"),
+        e if e.is_input() => PyValueError::new_err(e.to_string()),
+        e => PyRuntimeError::new_err(e.to_string()),
+    }
+}
+
+fn panic_error(payload: Box<dyn std::any::Any + Send>) -> PyErr {
+    let message = payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic without a message".into());
+    InternalError::new_err(format!("internal error in the Jaggies library (please report it): {message}"))
+}
+
+/// `workers` as the library's thread count: -1 (or None) for all cores, else at least 1.
+fn threads(workers: Option<i64>) -> PyResult<Option<usize>> {
+    match workers {
+        None | Some(-1) => Ok(None),
+        Some(w) if w >= 1 => Ok(Some(usize::try_from(w).unwrap_or(usize::MAX))),
+        Some(w) => Err(PyValueError::new_err(format!(
+            "workers: {w} is not -1 (all cores) or a number of threads (at least 1)"
+        ))),
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Running library work from Python.
+
+/// Runs `work` with the GIL released. `watched`: on a worker thread, the calling thread waking to
+/// run the signal handlers and report to `progress` (see the design note); otherwise in this
+/// thread, with no progress. A panic becomes `InternalError`.
+fn run<T: Send>(
+    py: Python<'_>,
+    watched: bool,
+    progress: Option<&Bound<'_, PyAny>>,
+    work: impl FnOnce(&dyn Progress) -> Result<T, Error> + Send,
+) -> PyResult<T> {
+    if !watched {
+        let done = AtomicU64::new(0);
+        let counter = |units: u64| {
+            done.fetch_add(units, Ordering::Relaxed);
+            true
+        };
+        let outcome = py.detach(|| catch_unwind(AssertUnwindSafe(|| work(&counter))));
+        // A short call reports its units once, at the end, so that a bar always completes.
+        if let (Some(callback), Ok(Ok(_))) = (progress, &outcome) {
+            callback.call1((done.load(Ordering::Relaxed),))?;
+        }
+        return match outcome {
+            Ok(result) => result.map_err(python_error),
+            Err(payload) => Err(panic_error(payload)),
+        };
+    }
+    let stop = AtomicBool::new(false);
+    let done = AtomicU64::new(0);
+    let reporter = |units: u64| {
+        done.fetch_add(units, Ordering::Relaxed);
+        !stop.load(Ordering::Relaxed)
+    };
+    std::thread::scope(|scope| {
+        let (sender, mut receiver) = mpsc::channel();
+        let reporter = &reporter;
+        std::thread::Builder::new()
+            .name("jaggies-worker".into())
+            .spawn_scoped(scope, move || {
+                let outcome = catch_unwind(AssertUnwindSafe(|| work(reporter)));
+                // The receiver outlives the scope; a failed send cannot happen.
+                let _ = sender.send(outcome);
+            })
+            .map_err(|e| PyRuntimeError::new_err(format!("cannot start a worker thread: {e}")))?;
+        let mut reported = 0;
+        let mut raised: Option<PyErr> = None;
+        let outcome = loop {
+            // `Receiver` is not `Sync`: it moves into the GIL-free wait and back.
+            let (got, back) = py.detach(move || (receiver.recv_timeout(WATCH_INTERVAL), receiver));
+            receiver = back;
+            let finished = match got {
+                Ok(outcome) => Some(outcome),
+                Err(mpsc::RecvTimeoutError::Timeout) => None,
+                Err(mpsc::RecvTimeoutError::Disconnected) => {
+                    break Err(Box::new("the worker thread ended without a result") as Box<dyn std::any::Any + Send>)
+                }
+            };
+            if raised.is_none() {
+                let now = done.load(Ordering::Relaxed);
+                let step = py.check_signals().and_then(|()| match progress {
+                    Some(callback) if now > reported => callback.call1((now - reported,)).map(|_| ()),
+                    _ => Ok(()),
+                });
+                reported = now;
+                if let Err(e) = step {
+                    stop.store(true, Ordering::Relaxed);
+                    raised = Some(e);
+                }
+            }
+            if let Some(outcome) = finished {
+                break outcome;
+            }
+        };
+        if let Some(e) = raised {
+            return Err(e);
+        }
+        if let (Some(callback), Ok(Ok(_))) = (progress, &outcome) {
+            let now = done.load(Ordering::Relaxed);
+            if now > reported {
+                callback.call1((now - reported,))?;
+            }
+        }
+        match outcome {
+            Ok(result) => result.map_err(python_error),
+            Err(payload) => Err(panic_error(payload)),
+        }
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Results.
+
+/// A half-plane attaining the discrepancy: the part of the plane left of the directed line
+/// `through[0] → through[1]`, with or without the line (`closed`).
+#[pyclass(module = "jaggies", name = "Witness", frozen)]
+struct PyWitness {
+    discrepancy: Discrepancy,
+}
+
+#[pymethods]
+impl PyWitness {
+    /// The two exact points on the boundary line, in lexicographic order, as a `(2, 2)` array.
+    #[getter]
+    fn through<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        points_array(py, &self.discrepancy.witness.through)
+    }
+
+    /// What each point is: `"sample"` or `"boundary"` (an exact point of the pixel's boundary).
+    #[getter]
+    fn kinds(&self) -> (&'static str, &'static str) {
+        let [a, b] = self.discrepancy.witness.kinds;
+        (a.name(), b.name())
+    }
+
+    /// Always `"left"`: the half-plane is left of the directed line.
+    #[getter]
+    fn side(&self) -> &'static str {
+        "left"
+    }
+
+    /// Whether the points on the line belong to the half-plane.
+    #[getter]
+    fn closed(&self) -> bool {
+        self.discrepancy.witness.closed
+    }
+
+    /// The exact area of the half-plane within the pixel, correctly rounded.
+    #[getter]
+    fn area(&self) -> f64 {
+        self.discrepancy.witness.area
+    }
+
+    /// The number of samples in the half-plane, with multiplicity.
+    #[getter]
+    fn count(&self) -> u32 {
+        self.discrepancy.witness.count
+    }
+
+    /// The half-plane in words.
+    #[getter]
+    fn description(&self) -> String {
+        self.discrepancy.witness.description(self.discrepancy.n)
+    }
+
+    /// The part of the pixel inside the half-plane: its polygon's corners, counter-clockwise, as a
+    /// `(k, 2)` array (a floating-point construction, for drawing).
+    fn polygon<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let [a, b] = self.discrepancy.witness.through;
+        let (corners, polygon) = jaggies::construct::clip_pixel_left_of(a, b);
+        points_array(py, &polygon[..corners])
+    }
+
+    /// The boundary line's chord across the pixel as a `(2, 2)` array, or `None` when the line
+    /// only touches the pixel.
+    fn chord<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        let [a, b] = self.discrepancy.witness.through;
+        jaggies::construct::line_in_pixel(a, b).map(|(u, v)| points_array(py, &[u, v]))
+    }
+
+    /// Whether the half-plane holds the point `(x, y)`, decided exactly.
+    fn contains(&self, x: f64, y: f64) -> bool {
+        self.discrepancy.witness.contains(Point::new(x, y))
+    }
+
+    fn __repr__(&self) -> String {
+        let w = &self.discrepancy.witness;
+        let [a, b] = w.through;
+        format!(
+            "Witness(through=[[{:?}, {:?}], [{:?}, {:?}]], kinds=('{}', '{}'), side='left', closed={}, area={:?}, count={})",
+            a.x,
+            a.y,
+            b.x,
+            b.y,
+            w.kinds[0],
+            w.kinds[1],
+            if w.closed { "True" } else { "False" },
+            w.area,
+            w.count
+        )
+    }
+}
+
+/// The exact half-plane discrepancy of a sample set, with a half-plane attaining it.
+#[pyclass(module = "jaggies", name = "Result", frozen)]
+struct PyResult_ {
+    discrepancy: Discrepancy,
+    algorithm: &'static str,
+    seconds: f64,
+    /// For a search or an optimisation: the evaluations spent and the set found.
+    found: Option<(usize, Vec<Point>)>,
+}
+
+impl PyResult_ {
+    /// The command line's JSON object for this result.
+    fn json(&self) -> serde_json::Value {
+        let mut object = match &self.found {
+            None => serde_json::to_value(self.discrepancy),
+            Some((evaluations, points)) => serde_json::to_value(Found {
+                points: points.clone(),
+                discrepancy: self.discrepancy,
+                evaluations: *evaluations,
+            }),
+        }
+        .expect("a result serialises");
+        object["algorithm"] = self.algorithm.into();
+        object["seconds"] = self.seconds.into();
+        object
+    }
+}
+
+#[pymethods]
+impl PyResult_ {
+    /// The exact discrepancy, correctly rounded to the nearest double.
+    #[getter]
+    fn value(&self) -> f64 {
+        self.discrepancy.value
+    }
+
+    /// The exact discrepancy as a `fractions.Fraction`.
+    #[getter]
+    fn exact<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        py.import("fractions")?.getattr("Fraction")?.call1((self.discrepancy.exact().to_string(),))
+    }
+
+    /// The number of points, with multiplicity.
+    #[getter]
+    fn n(&self) -> u32 {
+        self.discrepancy.n
+    }
+
+    /// The algorithm that computed it (all give the same result).
+    #[getter]
+    fn algorithm(&self) -> &'static str {
+        self.algorithm
+    }
+
+    /// Wall time of the computation, in seconds.
+    #[getter]
+    fn seconds(&self) -> f64 {
+        self.seconds
+    }
+
+    /// The half-plane attaining the discrepancy.
+    #[getter]
+    fn witness(&self) -> PyWitness {
+        PyWitness { discrepancy: self.discrepancy }
+    }
+
+    /// Exact evaluations spent, for a search or an optimisation; `None` otherwise.
+    #[getter]
+    fn evaluations(&self) -> Option<usize> {
+        self.found.as_ref().map(|(e, _)| *e)
+    }
+
+    /// The command line's `--json` object as a dict (the same keys and values).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let text = serde_json::to_string(&self.json()).expect("JSON serialises");
+        py.import("json")?.getattr("loads")?.call1((text,))
+    }
+
+    fn __float__(&self) -> f64 {
+        self.discrepancy.value
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Result(value={:?}, exact={}, n={}, algorithm='{}', seconds={:.6})",
+            self.discrepancy.value,
+            self.discrepancy.exact(),
+            self.discrepancy.n,
+            self.algorithm,
+            self.seconds
+        )
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Functions.
+
+/// The exact half-plane discrepancy of `sample` with the named algorithm.
+#[pyfunction]
+#[pyo3(signature = (sample, algorithm, workers, memory_limit, progress))]
+fn halfplane(
+    py: Python<'_>,
+    sample: &Bound<'_, PyAny>,
+    algorithm: &str,
+    workers: Option<i64>,
+    memory_limit: Option<usize>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<PyResult_> {
+    let algorithm: Algorithm = algorithm.parse().map_err(|e| PyValueError::new_err(format!("algorithm: {e}")))?;
+    let threads = threads(workers)?;
+    let set = sample_set("sample", sample)?;
+    let defaults = Options::default();
+    let options = Options { algorithm, memory_limit: memory_limit.unwrap_or(defaults.memory_limit), threads };
+    let watched = set.len() > INLINE_MAX_POINTS;
+    let start = Instant::now();
+    let d = run(py, watched, progress, |p| discrepancy_with(&set, &options, p))?;
+    Ok(PyResult_ { discrepancy: d, algorithm: algorithm.name(), seconds: start.elapsed().as_secs_f64(), found: None })
+}
+
+/// `n` points of a pattern, as an `(n, 2)` array.
+#[pyfunction]
+fn sample<'py>(py: Python<'py>, kind: &str, n: usize, seed: u64) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let kind = parse_kind(kind)?;
+    let set = run(py, false, None, |_| generate(kind, n, seed))?;
+    Ok(points_array(py, set.points()))
+}
+
+fn parse_kind(kind: &str) -> PyResult<Kind> {
+    kind.parse().map_err(|e| PyValueError::new_err(format!("kind: {e}")))
+}
+
+/// The pattern kinds, by name.
+#[pyfunction]
+fn kinds() -> Vec<&'static str> {
+    Kind::NAMES.to_vec()
+}
+
+/// The exact algorithms, by name.
+#[pyfunction]
+fn algorithms() -> Vec<&'static str> {
+    Algorithm::NAMES.to_vec()
+}
+
+/// The most square `rows × columns` layout of `n` points the stratified patterns use.
+#[pyfunction]
+fn strata(n: usize) -> PyResult<(usize, usize)> {
+    jaggies::sampling::check_points(n).map_err(python_error)?;
+    Ok(layout(n))
+}
+
+/// The seed of candidate `k` of a search with `seed` (the `qmc` engines draw their sets so).
+#[pyfunction(name = "candidate_seed")]
+fn candidate_seed_py(seed: u64, k: usize) -> u64 {
+    candidate_seed(seed, k)
+}
+
+fn found_result(found: Found, algorithm: &'static str, seconds: f64) -> PyResult_ {
+    PyResult_ { discrepancy: found.discrepancy, algorithm, seconds, found: Some((found.evaluations, found.points)) }
+}
+
+/// The best of `candidates` sets of `kind`, by exact discrepancy: `(points, result)`.
+#[pyfunction]
+fn search<'py>(
+    py: Python<'py>,
+    kind: &str,
+    n: usize,
+    candidates: usize,
+    seed: u64,
+    workers: Option<i64>,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
+    let search = BestOf { kind: parse_kind(kind)?, n, candidates, seed, threads: threads(workers)? };
+    let start = Instant::now();
+    let found = run(py, true, progress, |p| search.run(p))?;
+    let points = points_array(py, &found.points);
+    Ok((points, found_result(found, "angular", start.elapsed().as_secs_f64())))
+}
+
+/// Simulated annealing on the exact discrepancy from `start`: `(points, result)`.
+#[pyfunction]
+fn optimize<'py>(
+    py: Python<'py>,
+    start: &Bound<'py, PyAny>,
+    evaluations: usize,
+    seed: u64,
+    workers: Option<i64>,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
+    let set = sample_set("start", start)?;
+    let optimize = Optimize { evaluations, seed, threads: threads(workers)? };
+    let begin = Instant::now();
+    let found = run(py, true, progress, |p| optimize.run(&set, p))?;
+    let points = points_array(py, &found.points);
+    Ok((points, found_result(found, "angular", begin.elapsed().as_secs_f64())))
+}
+
+/// The exact half-plane discrepancy, reusing its buffers across calls: the fastest way to measure
+/// many small sets from Python (one per thread: a second thread using the same evaluator at the
+/// same time gets an error).
+#[pyclass(module = "jaggies", name = "Evaluator")]
+struct PyEvaluator {
+    inner: jaggies::Evaluator,
+    points: Vec<Point>,
+}
+
+#[pymethods]
+impl PyEvaluator {
+    #[new]
+    fn new() -> PyEvaluator {
+        PyEvaluator { inner: jaggies::Evaluator::new(), points: Vec::new() }
+    }
+
+    /// The exact half-plane discrepancy of `sample`, correctly rounded.
+    fn __call__(&mut self, py: Python<'_>, sample: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(self.discrepancy(py, sample)?.value)
+    }
+
+    /// The full result (value, exact fraction, witness) of `sample`.
+    fn evaluate(&mut self, py: Python<'_>, sample: &Bound<'_, PyAny>) -> PyResult<PyResult_> {
+        let start = Instant::now();
+        let d = self.discrepancy(py, sample)?;
+        Ok(PyResult_ { discrepancy: d, algorithm: "angular", seconds: start.elapsed().as_secs_f64(), found: None })
+    }
+
+    fn __repr__(&self) -> &'static str {
+        "Evaluator()"
+    }
+}
+
+impl PyEvaluator {
+    fn discrepancy(&mut self, py: Python<'_>, sample: &Bound<'_, PyAny>) -> PyResult<Discrepancy> {
+        read_points("sample", sample, &mut self.points)?;
+        let (inner, points) = (&mut self.inner, &self.points);
+        if points.len() <= INLINE_MAX_POINTS {
+            return run(py, false, None, |_| inner.evaluate_points(points));
+        }
+        // A large set: the angular sweep, which can be cancelled (the evaluator's own loop cannot),
+        // with the same result.
+        let set = SampleSet::new(points.clone()).map_err(|e| PyValueError::new_err(format!("sample: {e}")))?;
+        run(py, true, None, |p| discrepancy_with(&set, &Options::default(), p))
+    }
+}
+
+/// The Rust side of the per-call overhead benchmark: sets converted once, then evaluated in a Rust
+/// loop with one evaluator, as a Rust user's search loop would (`benchmarks/`).
+#[pyclass(module = "jaggies", name = "_RustLoop")]
+struct RustLoop {
+    sets: Vec<Vec<Point>>,
+    evaluator: jaggies::Evaluator,
+}
+
+#[pymethods]
+impl RustLoop {
+    #[new]
+    fn new(samples: Vec<Bound<'_, PyAny>>) -> PyResult<RustLoop> {
+        let sets =
+            samples.iter().map(|s| sample_set("sample", s).map(SampleSet::into_points)).collect::<PyResult<_>>()?;
+        Ok(RustLoop { sets, evaluator: jaggies::Evaluator::new() })
+    }
+
+    /// Evaluates every set once; the sum of the values.
+    fn run(&mut self) -> PyResult<f64> {
+        let mut sum = 0.0;
+        for set in &self.sets {
+            sum += self.evaluator.evaluate_points(set).map_err(python_error)?.value;
+        }
+        Ok(sum)
+    }
+}
+
+/// Panics inside the library boundary, to test that a panic becomes `InternalError`.
+#[pyfunction]
+fn _panic_for_tests(py: Python<'_>, watched: bool) -> PyResult<()> {
+    run(py, watched, None, |_| -> Result<(), Error> { panic!("a deliberate panic, for the tests") })
+}
+
+/// The compiled half of the `jaggies` package.
+#[pymodule]
+fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("InternalError", m.py().get_type::<InternalError>())?;
+    m.add_class::<PyResult_>()?;
+    m.add_class::<PyWitness>()?;
+    m.add_class::<PyEvaluator>()?;
+    m.add_class::<RustLoop>()?;
+    for f in [
+        wrap_pyfunction!(halfplane, m)?,
+        wrap_pyfunction!(sample, m)?,
+        wrap_pyfunction!(kinds, m)?,
+        wrap_pyfunction!(algorithms, m)?,
+        wrap_pyfunction!(strata, m)?,
+        wrap_pyfunction!(candidate_seed_py, m)?,
+        wrap_pyfunction!(search, m)?,
+        wrap_pyfunction!(optimize, m)?,
+        wrap_pyfunction!(_panic_for_tests, m)?,
+    ] {
+        m.add_function(f)?;
+    }
+    Ok(())
+}
