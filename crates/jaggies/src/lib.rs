@@ -22,6 +22,8 @@
 //! - [`discrepancy`](mod@discrepancy): the definition, the algorithms ([`Algorithm`]), the result
 //!   ([`Discrepancy`]) and the [`Evaluator`] for loops over many sets; [`arrangement`] and [`dual`]:
 //!   the dual line arrangement in a DCEL.
+//! - [`measures`]: the other measures (random-edge, star, scipy's L2 family) and the power
+//!   [`measures::spectrum`], behind one [`Measure`].
 //! - [`sampling`]: the pattern generators; [`search`]: best-of-K and the optimiser.
 //! - [`text`]: the sample-set text format; [`progress`], [`Error`], [`memory`]: what long work
 //!   reports, how it fails, what it may use.
@@ -37,6 +39,7 @@ pub mod discrepancy;
 pub mod dual;
 pub mod error;
 pub mod exact;
+pub mod measures;
 pub mod memory;
 pub mod names;
 pub mod parallel;
@@ -52,6 +55,7 @@ pub mod text;
 pub use discrepancy::{discrepancy, discrepancy_with, Algorithm, Discrepancy, Evaluator, Options, Through, Witness};
 pub use error::Error;
 pub use exact::ExactValue;
+pub use measures::{measure, Measure, Measured};
 pub use predicates::{Point, Sign};
 pub use progress::{Cancelled, Progress, Quiet};
 pub use sample_set::{SampleSet, SampleSetError};

@@ -18,6 +18,14 @@
 //! threads), each restarting from its best set when it stalls; the best set over all chains wins.
 //! Every evaluation is exact, and the budget counts them all.
 //!
+//! *Other measures* ([`Measure`]). Both take the measure to minimise. Best-of-K ranks the
+//! candidates by it. The optimiser anneals the exact ones (`halfplane`, and `star`, whose moves
+//! push the points on the witness box's far edges across them) and descends the smooth ones
+//! (`random-edge`, `l2-star`, `cd`, `wd`, `md`) along their gradients: Adam steps on the points,
+//! projected back into the pixel, with a step that shrinks geometrically; one gradient is one
+//! evaluation of the budget, and the best set seen wins. The seed of a descent only jitters the
+//! start by `1e-9` of the spacing, so that coincident points can separate.
+//!
 //! *Progress and cancellation.* Both report one unit per exact evaluation and stop within one
 //! evaluation (per thread) when their progress asks.
 //!
@@ -25,6 +33,7 @@
 
 use crate::discrepancy::{Discrepancy, Evaluator};
 use crate::error::Error;
+use crate::measures::{Measure, Measured};
 use crate::predicates::{orient2d, Point, Sign};
 use crate::progress::Progress;
 use crate::sample_set::SampleSet;
@@ -37,10 +46,52 @@ use rayon::prelude::*;
 pub struct Found {
     /// The set.
     pub points: Vec<Point>,
-    /// Its exact discrepancy (a fresh evaluation of exactly these points).
+    /// Its exact half-plane discrepancy (a fresh evaluation of exactly these points), whatever the
+    /// measure searched on.
     pub discrepancy: Discrepancy,
-    /// Exact evaluations spent.
+    /// The measure searched on, of these points (for `halfplane`, the same as `discrepancy`).
+    pub measured: Measured,
+    /// Evaluations spent.
     pub evaluations: usize,
+}
+
+impl Found {
+    /// The set's results, measured afresh.
+    fn of(points: Vec<Point>, measure: Measure, evaluations: usize) -> Found {
+        let discrepancy = Evaluator::new().evaluate_valid(&points);
+        let measured = match measure {
+            Measure::HalfPlane => Measured::HalfPlane(discrepancy),
+            m => crate::measures::of_valid_points(&points, m),
+        };
+        Found { points, discrepancy, measured, evaluations }
+    }
+
+    /// The value of the measure searched on.
+    pub fn value(&self) -> f64 {
+        self.measured.value()
+    }
+}
+
+/// Scores candidate sets by a measure, keeping the evaluator's buffers for the half-plane.
+enum Scorer {
+    HalfPlane(Box<Evaluator>),
+    Other(Measure),
+}
+
+impl Scorer {
+    fn new(measure: Measure) -> Scorer {
+        match measure {
+            Measure::HalfPlane => Scorer::HalfPlane(Box::new(Evaluator::new())),
+            m => Scorer::Other(m),
+        }
+    }
+
+    fn score(&mut self, points: &[Point]) -> f64 {
+        match self {
+            Scorer::HalfPlane(e) => e.evaluate_valid(points).value,
+            Scorer::Other(m) => crate::measures::of_valid_points(points, *m).value(),
+        }
+    }
 }
 
 /// The best of `candidates` sets of `kind` with `n` points, by exact discrepancy.
@@ -49,7 +100,9 @@ pub struct Found {
 /// use jaggies::sampling::Kind;
 /// use jaggies::{progress::Quiet, search::BestOf};
 ///
-/// let found = BestOf { kind: Kind::Jittered, n: 16, candidates: 200, seed: 1, threads: None }.run(&Quiet).unwrap();
+/// let found = BestOf { kind: Kind::Jittered, n: 16, candidates: 200, seed: 1, threads: None, measure: Default::default() }
+///     .run(&Quiet)
+///     .unwrap();
 /// let typical = jaggies::discrepancy(&jaggies::sampling::generate(Kind::Jittered, 16, 0).unwrap());
 /// assert!(found.discrepancy.value < typical.value);
 /// assert_eq!(found.evaluations, 200);
@@ -66,6 +119,8 @@ pub struct BestOf {
     pub seed: u64,
     /// Threads: `None` for the current pool. The result never depends on it.
     pub threads: Option<usize>,
+    /// The measure the candidates are ranked by.
+    pub measure: Measure,
 }
 
 impl BestOf {
@@ -75,19 +130,19 @@ impl BestOf {
         if self.candidates == 0 {
             return Err(Error::InvalidArgument { name: "candidates", message: "at least one candidate".into() });
         }
-        let (kind, n, seed) = (self.kind, self.n, self.seed);
+        let (kind, n, seed, measure) = (self.kind, self.n, self.seed, self.measure);
         let best = crate::parallel::with_threads(self.threads, || {
             (0..self.candidates)
                 .into_par_iter()
                 .map_init(
-                    || (Evaluator::new(), Vec::new()),
-                    |(evaluator, points), k| {
+                    || (Scorer::new(measure), Vec::new()),
+                    |(scorer, points), k| {
                         if !progress.advance(1) {
                             return Err(Error::Cancelled);
                         }
                         points.clear();
                         points.extend(generate_points(kind, n, candidate_seed(seed, k)));
-                        Ok((evaluator.evaluate_valid(points).value, k))
+                        Ok((scorer.score(points), k))
                     },
                 )
                 .try_reduce(
@@ -95,10 +150,9 @@ impl BestOf {
                     |a, b| Ok(if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a }),
                 )
         })??;
-        let points = generate_points(kind, n, candidate_seed(seed, best.1));
-        let discrepancy = Evaluator::new().evaluate_valid(&points);
-        debug_assert_eq!(discrepancy.value, best.0);
-        Ok(Found { points, discrepancy, evaluations: self.candidates })
+        let found = Found::of(generate_points(kind, n, candidate_seed(seed, best.1)), measure, self.candidates);
+        debug_assert_eq!(found.value(), best.0);
+        Ok(found)
     }
 }
 
@@ -118,7 +172,7 @@ pub const CHAINS: usize = 4;
 /// use jaggies::{progress::Quiet, search::Optimize};
 ///
 /// let start = generate(Kind::Random, 12, 3).unwrap();
-/// let found = Optimize { evaluations: 400, seed: 7, threads: None }.run(&start, &Quiet).unwrap();
+/// let found = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default() }.run(&start, &Quiet).unwrap();
 /// assert!(found.discrepancy.value < jaggies::discrepancy(&start).value);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -129,6 +183,8 @@ pub struct Optimize {
     pub seed: u64,
     /// Threads: `None` for the current pool. The result never depends on it.
     pub threads: Option<usize>,
+    /// The measure to minimise.
+    pub measure: Measure,
 }
 
 impl Optimize {
@@ -138,23 +194,24 @@ impl Optimize {
             return Err(Error::InvalidArgument { name: "evaluations", message: "at least one evaluation".into() });
         }
         let start = start.points();
-        let (evaluations, seed) = (self.evaluations, self.seed);
+        let (evaluations, seed, measure) = (self.evaluations, self.seed, self.measure);
+        if measure.is_smooth() {
+            let found =
+                crate::parallel::with_threads(self.threads, || descend(start, evaluations, seed, measure, progress))??;
+            return Ok(found);
+        }
         let chains = CHAINS.min(evaluations);
         let budgets: Vec<usize> =
             (0..chains).map(|c| evaluations / chains + usize::from(c < evaluations % chains)).collect();
-        let results: Vec<Found> = crate::parallel::with_threads(self.threads, || {
+        let results: Vec<(Vec<Point>, f64, usize)> = crate::parallel::with_threads(self.threads, || {
             (0..chains)
                 .into_par_iter()
-                .map(|c| anneal(start, budgets[c], hash(seed, &[0x0a11ea1, c as u64]), progress))
-                .collect::<Result<Vec<Found>, Error>>()
+                .map(|c| anneal(start, budgets[c], hash(seed, &[0x0a11ea1, c as u64]), measure, progress))
+                .collect::<Result<Vec<_>, Error>>()
         })??;
-        let spent = results.iter().map(|f| f.evaluations).sum();
-        let mut best = results
-            .into_iter()
-            .reduce(|a, b| if b.discrepancy.value < a.discrepancy.value { b } else { a })
-            .expect("at least one chain");
-        best.evaluations = spent;
-        Ok(best)
+        let spent = results.iter().map(|r| r.2).sum();
+        let best = results.into_iter().reduce(|a, b| if b.1 < a.1 { b } else { a }).expect("at least one chain");
+        Ok(Found::of(best.0, measure, spent))
     }
 }
 
@@ -192,17 +249,69 @@ fn reflect(v: f64) -> f64 {
     v.clamp(0.0, 1.0) + 0.0
 }
 
-fn anneal(start: &[Point], budget: usize, seed: u64, progress: &dyn Progress) -> Result<Found, Error> {
+/// Where the aimed moves of an annealing step may go: points and the direction that closes the
+/// witness's gap.
+type Moves = Vec<(usize, (f64, f64))>;
+
+/// The value of a set under an exact measure, and its aimed moves.
+fn value_and_moves(points: &[Point], measure: Measure, evaluator: &mut Evaluator) -> (f64, Moves) {
+    match measure {
+        Measure::Star => {
+            let s = crate::measures::star::star(points, &crate::progress::Quiet).expect("Quiet never cancels");
+            (s.value, star_moves(points, &s))
+        }
+        _ => {
+            let d = evaluator.evaluate_valid(points);
+            let (on_line, direction) = witness_moves(points, &d);
+            let moves = match direction {
+                Some(direction) => on_line.into_iter().map(|i| (i, direction)).collect(),
+                None => Vec::new(),
+            };
+            (d.value, moves)
+        }
+    }
+}
+
+/// The points on the star witness box's far edges, pushed out of a closed box (too many points) or
+/// into an open one (too few).
+fn star_moves(points: &[Point], s: &crate::measures::StarDiscrepancy) -> Moves {
+    let w = &s.witness;
+    let (cx, cy) = (w.corner.x, w.corner.y);
+    let sign = if w.closed { 1.0 } else { -1.0 };
+    let mut moves = Vec::new();
+    for (i, p) in points.iter().enumerate() {
+        let on_x = p.x == cx && if w.closed { p.y <= cy } else { p.y < cy };
+        let on_y = p.y == cy && if w.closed { p.x <= cx } else { p.x < cx };
+        match (on_x, on_y) {
+            (true, true) => {
+                moves.push((i, (sign * std::f64::consts::FRAC_1_SQRT_2, sign * std::f64::consts::FRAC_1_SQRT_2)))
+            }
+            (true, false) => moves.push((i, (sign, 0.0))),
+            (false, true) => moves.push((i, (0.0, sign))),
+            (false, false) => {}
+        }
+    }
+    moves
+}
+
+/// One annealing chain on an exact measure: the best set, its value and the evaluations spent.
+fn anneal(
+    start: &[Point],
+    budget: usize,
+    seed: u64,
+    measure: Measure,
+    progress: &dyn Progress,
+) -> Result<(Vec<Point>, f64, usize), Error> {
     let mut rng = Rng::new(seed);
     let mut evaluator = Evaluator::new();
     let n = start.len();
     let mut current = start.to_vec();
-    let mut current_d = evaluator.evaluate_valid(&current);
+    let (mut current_value, mut current_moves) = value_and_moves(&current, measure, &mut evaluator);
     let mut spent = 1;
     if !progress.advance(1) {
         return Err(Error::Cancelled);
     }
-    let mut best = (current.clone(), current_d);
+    let mut best = (current.clone(), current_value);
     // Steps and temperatures in units of the grid spacing and of the discrepancy scale.
     let spacing = 1.0 / (n as f64).sqrt();
     let (step_start, step_end) = (0.5 * spacing, 0.002 * spacing);
@@ -214,10 +323,9 @@ fn anneal(start: &[Point], budget: usize, seed: u64, progress: &dyn Progress) ->
         let step = step_start * (step_end / step_start).powf(t);
         let temperature = temperature_start * (temperature_end / temperature_start).powf(t);
         candidate.clone_from(&current);
-        let (on_line, direction) = witness_moves(&current, &current_d);
-        if let (false, Some(direction), true) = (on_line.is_empty(), direction, rng.unit() < 0.7) {
-            // Push a point of the witness line across it, with some sideways jitter.
-            let i = on_line[rng.below(on_line.len() as u64) as usize];
+        if let (false, true) = (current_moves.is_empty(), rng.unit() < 0.7) {
+            // Push a point of the witness across its boundary, with some sideways jitter.
+            let (i, direction) = current_moves[rng.below(current_moves.len() as u64) as usize];
             let along = step * (0.25 + rng.unit());
             let sideways = step * (rng.unit() - 0.5);
             let p = candidate[i];
@@ -233,30 +341,79 @@ fn anneal(start: &[Point], budget: usize, seed: u64, progress: &dyn Progress) ->
                 reflect(p.y + step * (2.0 * rng.unit() - 1.0)),
             );
         }
-        let d = evaluator.evaluate_valid(&candidate);
+        let (value, moves) = value_and_moves(&candidate, measure, &mut evaluator);
         spent += 1;
         if !progress.advance(1) {
             return Err(Error::Cancelled);
         }
-        let delta = d.value - current_d.value;
+        let delta = value - current_value;
         if delta <= 0.0 || rng.unit() < (-delta / temperature).exp() {
             std::mem::swap(&mut current, &mut candidate);
-            current_d = d;
+            current_value = value;
+            current_moves = moves;
         }
-        if current_d.value < best.1.value {
-            best = (current.clone(), current_d);
+        if current_value < best.1 {
+            best = (current.clone(), current_value);
             since_improvement = 0;
         } else {
             since_improvement += 1;
             if since_improvement > 2000 {
                 // Stalled: go back to the best set.
                 current.clone_from(&best.0);
-                current_d = best.1;
+                (current_value, current_moves) = value_and_moves(&current, measure, &mut evaluator);
                 since_improvement = 0;
             }
         }
     }
-    Ok(Found { points: best.0, discrepancy: best.1, evaluations: spent })
+    Ok((best.0, best.1, spent))
+}
+
+/// Projected Adam on a smooth measure (see the design note): `budget` gradients.
+fn descend(
+    start: &[Point],
+    budget: usize,
+    seed: u64,
+    measure: Measure,
+    progress: &dyn Progress,
+) -> Result<Found, Error> {
+    let n = start.len();
+    let spacing = 1.0 / (n as f64).sqrt();
+    let mut rng = Rng::new(hash(seed, &[0xad4a]));
+    let jitter = 1e-9 * spacing;
+    let mut xs: Vec<f64> = start.iter().map(|p| reflect(p.x + jitter * (2.0 * rng.unit() - 1.0))).collect();
+    let mut ys: Vec<f64> = start.iter().map(|p| reflect(p.y + jitter * (2.0 * rng.unit() - 1.0))).collect();
+    let (beta1, beta2, epsilon) = (0.9f64, 0.999f64, 1e-12);
+    let (rate_start, rate_end) = (0.02 * spacing, 0.0002 * spacing);
+    let mut m = vec![[0.0f64; 2]; n];
+    let mut v = vec![[0.0f64; 2]; n];
+    let mut best: (Vec<f64>, Vec<f64>, f64) = (xs.clone(), ys.clone(), f64::INFINITY);
+    for step in 0..budget {
+        let (value, gradient) = crate::measures::gradient_of_columns(&xs, &ys, measure, progress)?;
+        if !progress.advance(1) {
+            return Err(Error::Cancelled);
+        }
+        if value < best.2 {
+            best = (xs.clone(), ys.clone(), value);
+        }
+        if step + 1 == budget {
+            break;
+        }
+        let t = step as f64 / budget as f64;
+        let rate = rate_start * (rate_end / rate_start).powf(t);
+        let (c1, c2) = (1.0 - beta1.powi(step as i32 + 1), 1.0 - beta2.powi(step as i32 + 1));
+        for i in 0..n {
+            for axis in 0..2 {
+                let g = gradient[i][axis];
+                m[i][axis] = beta1 * m[i][axis] + (1.0 - beta1) * g;
+                v[i][axis] = beta2 * v[i][axis] + (1.0 - beta2) * g * g;
+                let update = rate * (m[i][axis] / c1) / ((v[i][axis] / c2).sqrt() + epsilon);
+                let coordinate = if axis == 0 { &mut xs[i] } else { &mut ys[i] };
+                *coordinate = (*coordinate - update).clamp(0.0, 1.0) + 0.0;
+            }
+        }
+    }
+    let points = best.0.iter().zip(&best.1).map(|(&x, &y)| Point::new(x, y)).collect();
+    Ok(Found::of(points, measure, budget))
 }
 
 #[cfg(test)]
@@ -268,7 +425,14 @@ mod tests {
 
     #[test]
     fn best_of_is_the_minimum_over_the_candidates_and_independent_of_threads() {
-        let search = |threads| BestOf { kind: Kind::Jittered, n: 9, candidates: 40, seed: 5, threads: Some(threads) };
+        let search = |threads| BestOf {
+            kind: Kind::Jittered,
+            n: 9,
+            candidates: 40,
+            seed: 5,
+            threads: Some(threads),
+            measure: Measure::HalfPlane,
+        };
         let a = search(1).run(&Quiet).unwrap();
         assert_eq!(a, search(2).run(&Quiet).unwrap());
         assert_eq!(a, search(3).run(&Quiet).unwrap());
@@ -282,7 +446,8 @@ mod tests {
 
     #[test]
     fn bad_arguments_and_cancellation_are_errors() {
-        let search = BestOf { kind: Kind::Grid, n: 16, candidates: 0, seed: 0, threads: None };
+        let search =
+            BestOf { kind: Kind::Grid, n: 16, candidates: 0, seed: 0, threads: None, measure: Measure::HalfPlane };
         assert!(matches!(search.run(&Quiet), Err(Error::InvalidArgument { name: "candidates", .. })));
         assert!(matches!(
             BestOf { n: 0, candidates: 1, ..search }.run(&Quiet),
@@ -291,8 +456,13 @@ mod tests {
         let stop = |_: u64| false;
         assert_eq!(BestOf { candidates: 100, ..search }.run(&stop), Err(Error::Cancelled));
         let start = generate(Kind::Random, 8, 0).unwrap();
-        assert_eq!(Optimize { evaluations: 100, seed: 0, threads: None }.run(&start, &stop), Err(Error::Cancelled));
-        assert!(Optimize { evaluations: 0, seed: 0, threads: None }.run(&start, &Quiet).is_err());
+        assert_eq!(
+            Optimize { evaluations: 100, seed: 0, threads: None, measure: Measure::HalfPlane }.run(&start, &stop),
+            Err(Error::Cancelled)
+        );
+        assert!(Optimize { evaluations: 0, seed: 0, threads: None, measure: Measure::HalfPlane }
+            .run(&start, &Quiet)
+            .is_err());
     }
 
     #[test]
@@ -307,7 +477,9 @@ mod tests {
             Point::new(1.0, 1.0),
         ])
         .unwrap();
-        let found = Optimize { evaluations: 300, seed: 1, threads: None }.run(&start, &Quiet).unwrap();
+        let found = Optimize { evaluations: 300, seed: 1, threads: None, measure: Measure::HalfPlane }
+            .run(&start, &Quiet)
+            .unwrap();
         let set = SampleSet::new(found.points.clone()).expect("a valid sample set");
         assert_eq!(brute::discrepancy(&set), found.discrepancy);
     }
@@ -332,8 +504,11 @@ mod tests {
     #[test]
     fn optimize_improves_on_its_start_by_an_independent_count_whatever_the_threads() {
         let start = generate(Kind::Random, 12, 3).unwrap();
-        let optimize =
-            |threads| Optimize { evaluations: 400, seed: 7, threads: Some(threads) }.run(&start, &Quiet).unwrap();
+        let optimize = |threads| {
+            Optimize { evaluations: 400, seed: 7, threads: Some(threads), measure: Measure::HalfPlane }
+                .run(&start, &Quiet)
+                .unwrap()
+        };
         let a = optimize(1);
         assert_eq!(a, optimize(2));
         assert_eq!(a.evaluations, 400);

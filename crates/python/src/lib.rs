@@ -32,6 +32,7 @@
 #![forbid(unsafe_code)]
 
 use jaggies::discrepancy::{discrepancy_with, Algorithm, Options};
+use jaggies::measures::{Measure, Measured, StarDiscrepancy};
 use jaggies::sampling::{generate, layout, Kind};
 use jaggies::search::{candidate_seed, BestOf, Found, Optimize};
 use jaggies::{Discrepancy, Error, Point, Progress, SampleSet};
@@ -360,57 +361,149 @@ impl PyWitness {
     }
 }
 
-/// The exact half-plane discrepancy of a sample set, with a half-plane attaining it.
+/// The box attaining the star discrepancy: `[0, x) × [0, y)` (open) or `[0, x] × [0, y]` (closed).
+#[pyclass(module = "jaggies", name = "StarWitness", frozen)]
+struct PyStarWitness {
+    star: StarDiscrepancy,
+}
+
+#[pymethods]
+impl PyStarWitness {
+    /// The box's far corner `(x, y)`.
+    #[getter]
+    fn corner(&self) -> (f64, f64) {
+        (self.star.witness.corner.x, self.star.witness.corner.y)
+    }
+
+    /// Closed (holds its far edges: too many points) or open (too few).
+    #[getter]
+    fn closed(&self) -> bool {
+        self.star.witness.closed
+    }
+
+    /// `x·y`, correctly rounded.
+    #[getter]
+    fn area(&self) -> f64 {
+        self.star.witness.area
+    }
+
+    /// The samples in the box, with multiplicity.
+    #[getter]
+    fn count(&self) -> u32 {
+        self.star.witness.count
+    }
+
+    /// The box in words.
+    #[getter]
+    fn description(&self) -> String {
+        self.star.description_of_witness(self.star.n)
+    }
+
+    /// Whether the box holds `(x, y)`.
+    fn contains(&self, x: f64, y: f64) -> bool {
+        let w = &self.star.witness;
+        if w.closed {
+            x <= w.corner.x && y <= w.corner.y
+        } else {
+            x < w.corner.x && y < w.corner.y
+        }
+    }
+
+    fn __repr__(&self) -> String {
+        let w = &self.star.witness;
+        format!(
+            "StarWitness(corner=({:?}, {:?}), closed={}, area={:?}, count={})",
+            w.corner.x,
+            w.corner.y,
+            if w.closed { "True" } else { "False" },
+            w.area,
+            w.count
+        )
+    }
+}
+
+/// A measure of a sample set: its value and, for the exact measures, the exact fraction and a
+/// witness (a half-plane, or a box for the star discrepancy).
 #[pyclass(module = "jaggies", name = "Result", frozen)]
 struct PyResult_ {
-    discrepancy: Discrepancy,
-    algorithm: &'static str,
+    measured: Measured,
+    /// The half-plane algorithm, for the half-plane discrepancy.
+    algorithm: Option<&'static str>,
     seconds: f64,
-    /// For a search or an optimisation: the evaluations spent and the set found.
-    found: Option<(usize, Vec<Point>)>,
+    /// For a search or an optimisation: the set found and the evaluations spent.
+    found: Option<Found>,
 }
 
 impl PyResult_ {
+    fn of(measured: Measured, algorithm: Option<&'static str>, start: Instant) -> PyResult_ {
+        PyResult_ { measured, algorithm, seconds: start.elapsed().as_secs_f64(), found: None }
+    }
+
     /// The command line's JSON object for this result.
     fn json(&self) -> serde_json::Value {
         let mut object = match &self.found {
-            None => serde_json::to_value(self.discrepancy),
-            Some((evaluations, points)) => serde_json::to_value(Found {
-                points: points.clone(),
-                discrepancy: self.discrepancy,
-                evaluations: *evaluations,
-            }),
+            None => serde_json::to_value(self.measured),
+            Some(found) => serde_json::to_value(found),
         }
         .expect("a result serialises");
-        object["algorithm"] = self.algorithm.into();
+        if let (Some(algorithm), None) = (self.algorithm, &self.found) {
+            object["algorithm"] = algorithm.into();
+        }
         object["seconds"] = self.seconds.into();
         object
+    }
+
+    fn exact_text(&self) -> Option<String> {
+        match &self.measured {
+            Measured::HalfPlane(d) => Some(d.exact().to_string()),
+            Measured::Star(s) => Some(s.exact().to_string()),
+            Measured::Smooth { .. } => None,
+        }
+    }
+
+    fn n_points(&self) -> u32 {
+        match &self.measured {
+            Measured::HalfPlane(d) => d.n,
+            Measured::Star(s) => s.n,
+            Measured::Smooth { n, .. } => *n,
+        }
     }
 }
 
 #[pymethods]
 impl PyResult_ {
-    /// The exact discrepancy, correctly rounded to the nearest double.
+    /// The value: for the exact measures the exact value correctly rounded to the nearest double.
     #[getter]
     fn value(&self) -> f64 {
-        self.discrepancy.value
+        self.measured.value()
     }
 
-    /// The exact discrepancy as a `fractions.Fraction`.
+    /// The measure's name.
     #[getter]
-    fn exact<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        py.import("fractions")?.getattr("Fraction")?.call1((self.discrepancy.exact().to_string(),))
+    fn measure(&self) -> &'static str {
+        self.measured.measure().name()
+    }
+
+    /// The exact value as a `fractions.Fraction` (`halfplane`, `star`); `None` for the smooth
+    /// measures, which are floating point.
+    #[getter]
+    fn exact<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        match self.exact_text() {
+            Some(text) => Ok(Some(py.import("fractions")?.getattr("Fraction")?.call1((text,))?)),
+            None => Ok(None),
+        }
     }
 
     /// The number of points, with multiplicity.
     #[getter]
     fn n(&self) -> u32 {
-        self.discrepancy.n
+        self.n_points()
     }
 
-    /// The algorithm that computed it (all give the same result).
+    /// The half-plane algorithm that computed it (all give the same result); `None` for other
+    /// measures.
     #[getter]
-    fn algorithm(&self) -> &'static str {
+    fn algorithm(&self) -> Option<&'static str> {
         self.algorithm
     }
 
@@ -420,16 +513,28 @@ impl PyResult_ {
         self.seconds
     }
 
-    /// The half-plane attaining the discrepancy.
+    /// What attains the value: a `Witness` half-plane, a `StarWitness` box, or `None` for the
+    /// smooth measures.
     #[getter]
-    fn witness(&self) -> PyWitness {
-        PyWitness { discrepancy: self.discrepancy }
+    fn witness(&self, py: Python<'_>) -> PyResult<Option<Py<PyAny>>> {
+        Ok(match &self.measured {
+            Measured::HalfPlane(d) => Some(Py::new(py, PyWitness { discrepancy: *d })?.into_any()),
+            Measured::Star(s) => Some(Py::new(py, PyStarWitness { star: *s })?.into_any()),
+            Measured::Smooth { .. } => None,
+        })
     }
 
-    /// Exact evaluations spent, for a search or an optimisation; `None` otherwise.
+    /// Evaluations spent, for a search or an optimisation; `None` otherwise.
     #[getter]
     fn evaluations(&self) -> Option<usize> {
-        self.found.as_ref().map(|(e, _)| *e)
+        self.found.as_ref().map(|f| f.evaluations)
+    }
+
+    /// For a search or an optimisation on another measure: the exact half-plane discrepancy of
+    /// the set found; otherwise `None`.
+    #[getter]
+    fn halfplane(&self) -> Option<f64> {
+        self.found.as_ref().map(|f| f.discrepancy.value)
     }
 
     /// The command line's `--json` object as a dict (the same keys and values).
@@ -439,16 +544,17 @@ impl PyResult_ {
     }
 
     fn __float__(&self) -> f64 {
-        self.discrepancy.value
+        self.measured.value()
     }
 
     fn __repr__(&self) -> String {
+        let exact = self.exact_text().map(|e| format!(", exact={e}")).unwrap_or_default();
+        let algorithm = self.algorithm.map(|a| format!(", algorithm='{a}'")).unwrap_or_default();
         format!(
-            "Result(value={:?}, exact={}, n={}, algorithm='{}', seconds={:.6})",
-            self.discrepancy.value,
-            self.discrepancy.exact(),
-            self.discrepancy.n,
-            self.algorithm,
+            "Result(measure='{}', value={:?}{exact}, n={}{algorithm}, seconds={:.6})",
+            self.measured.measure(),
+            self.measured.value(),
+            self.n_points(),
             self.seconds
         )
     }
@@ -476,7 +582,50 @@ fn halfplane(
     let watched = set.len() > INLINE_MAX_POINTS;
     let start = Instant::now();
     let d = run(py, watched, progress, |p| discrepancy_with(&set, &options, p))?;
-    Ok(PyResult_ { discrepancy: d, algorithm: algorithm.name(), seconds: start.elapsed().as_secs_f64(), found: None })
+    Ok(PyResult_::of(Measured::HalfPlane(d), Some(algorithm.name()), start))
+}
+
+/// `method` of `sample` (any measure).
+#[pyfunction]
+#[pyo3(signature = (sample, method, workers, progress))]
+fn measure(
+    py: Python<'_>,
+    sample: &Bound<'_, PyAny>,
+    method: &str,
+    workers: Option<i64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<PyResult_> {
+    let measure = parse_measure(method)?;
+    let options = Options { threads: threads(workers)?, ..Options::default() };
+    let set = sample_set("sample", sample)?;
+    let watched = set.len() > INLINE_MAX_POINTS;
+    let start = Instant::now();
+    let result = run(py, watched, progress, |p| jaggies::measure(&set, measure, &options, p))?;
+    let algorithm = (measure == Measure::HalfPlane).then_some(options.algorithm.name());
+    Ok(PyResult_::of(result, algorithm, start))
+}
+
+/// A smooth measure's value and its gradient, an `(n, 2)` array.
+#[pyfunction]
+fn gradient<'py>(
+    py: Python<'py>,
+    sample: &Bound<'py, PyAny>,
+    method: &str,
+    workers: Option<i64>,
+) -> PyResult<(f64, Bound<'py, PyArray2<f64>>)> {
+    let measure = parse_measure(method)?;
+    let threads = threads(workers)?;
+    let set = sample_set("sample", sample)?;
+    let watched = set.len() > INLINE_MAX_POINTS;
+    let (value, g) = run(py, watched, None, |p| {
+        jaggies::parallel::with_threads(threads, || jaggies::measures::gradient(&set, measure, p))?
+    })?;
+    let points: Vec<Point> = g.iter().map(|&[x, y]| Point::new(x, y)).collect();
+    Ok((value, points_array(py, &points)))
+}
+
+fn parse_measure(method: &str) -> PyResult<Measure> {
+    method.parse().map_err(|e| PyValueError::new_err(format!("method: {e}")))
 }
 
 /// `n` points of a pattern, as an `(n, 2)` array.
@@ -495,6 +644,12 @@ fn parse_kind(kind: &str) -> PyResult<Kind> {
 #[pyfunction]
 fn kinds() -> Vec<&'static str> {
     Kind::NAMES.to_vec()
+}
+
+/// The measures, by name.
+#[pyfunction]
+fn measures() -> Vec<&'static str> {
+    Measure::NAMES.to_vec()
 }
 
 /// The exact algorithms, by name.
@@ -516,12 +671,15 @@ fn candidate_seed_py(seed: u64, k: usize) -> u64 {
     candidate_seed(seed, k)
 }
 
-fn found_result(found: Found, algorithm: &'static str, seconds: f64) -> PyResult_ {
-    PyResult_ { discrepancy: found.discrepancy, algorithm, seconds, found: Some((found.evaluations, found.points)) }
+fn found_result(found: Found, seconds: f64) -> PyResult_ {
+    let algorithm = (found.measured.measure() == Measure::HalfPlane).then_some("angular");
+    PyResult_ { measured: found.measured, algorithm, seconds, found: Some(found) }
 }
 
 /// The best of `candidates` sets of `kind`, by exact discrepancy: `(points, result)`.
 #[pyfunction]
+#[pyo3(signature = (kind, n, candidates, seed, workers, progress, measure="halfplane"))]
+#[allow(clippy::too_many_arguments)]
 fn search<'py>(
     py: Python<'py>,
     kind: &str,
@@ -530,16 +688,19 @@ fn search<'py>(
     seed: u64,
     workers: Option<i64>,
     progress: Option<&Bound<'py, PyAny>>,
+    measure: &str,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
-    let search = BestOf { kind: parse_kind(kind)?, n, candidates, seed, threads: threads(workers)? };
+    let measure = parse_measure(measure)?;
+    let search = BestOf { kind: parse_kind(kind)?, n, candidates, seed, threads: threads(workers)?, measure };
     let start = Instant::now();
     let found = run(py, true, progress, |p| search.run(p))?;
     let points = points_array(py, &found.points);
-    Ok((points, found_result(found, "angular", start.elapsed().as_secs_f64())))
+    Ok((points, found_result(found, start.elapsed().as_secs_f64())))
 }
 
 /// Simulated annealing on the exact discrepancy from `start`: `(points, result)`.
 #[pyfunction]
+#[pyo3(signature = (start, evaluations, seed, workers, progress, measure="halfplane"))]
 fn optimize<'py>(
     py: Python<'py>,
     start: &Bound<'py, PyAny>,
@@ -547,13 +708,15 @@ fn optimize<'py>(
     seed: u64,
     workers: Option<i64>,
     progress: Option<&Bound<'py, PyAny>>,
+    measure: &str,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
+    let measure = parse_measure(measure)?;
     let set = sample_set("start", start)?;
-    let optimize = Optimize { evaluations, seed, threads: threads(workers)? };
+    let optimize = Optimize { evaluations, seed, threads: threads(workers)?, measure };
     let begin = Instant::now();
     let found = run(py, true, progress, |p| optimize.run(&set, p))?;
     let points = points_array(py, &found.points);
-    Ok((points, found_result(found, "angular", begin.elapsed().as_secs_f64())))
+    Ok((points, found_result(found, begin.elapsed().as_secs_f64())))
 }
 
 /// The exact half-plane discrepancy, reusing its buffers across calls: the fastest way to measure
@@ -581,7 +744,7 @@ impl PyEvaluator {
     fn evaluate(&mut self, py: Python<'_>, sample: &Bound<'_, PyAny>) -> PyResult<PyResult_> {
         let start = Instant::now();
         let d = self.discrepancy(py, sample)?;
-        Ok(PyResult_ { discrepancy: d, algorithm: "angular", seconds: start.elapsed().as_secs_f64(), found: None })
+        Ok(PyResult_::of(Measured::HalfPlane(d), Some("angular"), start))
     }
 
     fn __repr__(&self) -> &'static str {
@@ -643,10 +806,14 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InternalError", m.py().get_type::<InternalError>())?;
     m.add_class::<PyResult_>()?;
     m.add_class::<PyWitness>()?;
+    m.add_class::<PyStarWitness>()?;
     m.add_class::<PyEvaluator>()?;
     m.add_class::<RustLoop>()?;
     for f in [
         wrap_pyfunction!(halfplane, m)?,
+        wrap_pyfunction!(measure, m)?,
+        wrap_pyfunction!(gradient, m)?,
+        wrap_pyfunction!(measures, m)?,
         wrap_pyfunction!(sample, m)?,
         wrap_pyfunction!(kinds, m)?,
         wrap_pyfunction!(algorithms, m)?,

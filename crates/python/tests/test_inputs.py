@@ -54,7 +54,9 @@ def test_messages_say_what_the_command_line_says(cli, line, problem):
     "call, error, message",
     [
         (lambda: jaggies.halfplane(GRID, algorithm="fast"), ValueError, "algorithm: unknown algorithm 'fast' (expected one of: brute, angular, arrangement)"),
-        (lambda: jaggies.discrepancy(GRID, method="star"), ValueError, "method: unknown measure 'star'"),
+        (lambda: jaggies.discrepancy(GRID, method="spectral"), ValueError, "method: unknown measure 'spectral' (expected one of: halfplane, random-edge, star"),
+        (lambda: jaggies.discrepancy(GRID, method=3), TypeError, "method: expected a measure's name"),
+        (lambda: jaggies.search("grid", 4, 5, measure="l3"), ValueError, "method: unknown measure 'l3'"),
         (lambda: jaggies.halfplane(GRID, workers=0), ValueError, "workers: 0 is not -1"),
         (lambda: jaggies.halfplane(GRID, workers=-2), ValueError, "workers: -2 is not -1"),
         (lambda: jaggies.halfplane(GRID, workers=10**6), ValueError, "workers: 1000000 is too many"),

@@ -70,11 +70,13 @@ def test_typed_use_checks_with_mypy(tmp_path):
         "points: np.ndarray = jaggies.sample('sobol', 64, seed=1)\n"
         "value: float = jaggies.discrepancy(points)\n"
         "r = jaggies.halfplane(points, algorithm='arrangement')\n"
-        "count: int = r.witness.count\n"
+        "w = r.witness\n"
+        "assert isinstance(w, jaggies.Witness)\n"
+        "count: int = w.count\n"
         "best, found = jaggies.search('jittered', 16, 10)\n"
         "wrong: str = jaggies.discrepancy(points)\n"
     )
     done = subprocess.run([sys.executable, "-m", "mypy", "--strict", str(use)], capture_output=True, text=True, cwd=tmp_path)
     # The package is typed (py.typed): the one wrong line, and only it, is reported.
-    assert "use.py:8: error: Incompatible types in assignment" in done.stdout, done.stdout
+    assert "use.py:10: error: Incompatible types in assignment" in done.stdout, done.stdout
     assert done.stdout.count("error:") == 1, done.stdout

@@ -84,11 +84,15 @@ fn fixed_set(
 ) -> Result<Vec<Point>, Error> {
     match spec {
         PatternSpec::Best => {
-            Ok(BestOf { kind: Kind::Jittered, n: spp, candidates, seed, threads: None }.run(progress)?.points)
+            Ok(BestOf { kind: Kind::Jittered, n: spp, candidates, seed, threads: None, measure: Default::default() }
+                .run(progress)?
+                .points)
         }
         PatternSpec::Optimised => {
             let start = generate(Kind::Jittered, spp, seed)?;
-            Ok(Optimize { evaluations: candidates, seed, threads: None }.run(&start, progress)?.points)
+            Ok(Optimize { evaluations: candidates, seed, threads: None, measure: Default::default() }
+                .run(&start, progress)?
+                .points)
         }
         PatternSpec::Given { points, name } => {
             if points.len() != spp {

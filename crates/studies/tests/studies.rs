@@ -19,7 +19,14 @@ fn brute_value(set: &SampleSet) -> f64 {
 }
 
 fn small_comparison(threads: usize) -> Comparison {
-    Comparison { sizes: vec![4, 9], seeds: 2, candidates: 6, search_seeds: 2, threads: Some(threads) }
+    Comparison {
+        sizes: vec![4, 9],
+        seeds: 2,
+        candidates: 6,
+        search_seeds: 2,
+        threads: Some(threads),
+        measure: Default::default(),
+    }
 }
 
 /// Stops the work after `after` units.

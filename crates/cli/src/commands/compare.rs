@@ -25,6 +25,10 @@ pub struct Args {
     /// Runs (seeds) of best-of-K and of the optimiser.
     #[arg(long, default_value_t = 4)]
     pub search_seeds: u64,
+    /// The measure to compare by (and to search and optimise on): halfplane, random-edge, star,
+    /// l2-star, cd, wd, md.
+    #[arg(long, value_parser = crate::commands::discrepancy::measure_parser(), default_value = "halfplane")]
+    pub measure: jaggies::Measure,
 }
 
 pub fn run(args: &Args) -> Result<()> {
@@ -35,6 +39,7 @@ pub fn run(args: &Args) -> Result<()> {
         candidates: args.candidates,
         search_seeds: args.search_seeds,
         threads: None,
+        measure: args.measure,
     };
     std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
     // Every output is checked before the work, and written atomically after it.

@@ -1,10 +1,11 @@
-//! `jaggies discrepancy`: the exact half-plane discrepancy of a sample set.
+//! `jaggies discrepancy`: the exact half-plane discrepancy of a sample set, or another measure.
 
 use crate::input::read_sample_set;
 use crate::output::{parse_bytes, print_json, println};
 use crate::{error::Result, progress};
 use clap::builder::TypedValueParser as _;
-use jaggies::{discrepancy_with, Algorithm, Options};
+use jaggies::measures::{measure, Measure, Measured};
+use jaggies::{Algorithm, Options};
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -13,8 +14,13 @@ use std::time::Instant;
 pub struct Args {
     /// The exact algorithm; all three give the same value and witness, bit for bit. angular:
     /// O(n² log n) time, O(n) memory; arrangement: O(n²) time and memory; brute: O(n³), the oracle.
-    #[arg(long, value_parser = algorithm_parser(), default_value = "angular")]
-    pub algorithm: Algorithm,
+    /// (Default angular; only for --measure halfplane.)
+    #[arg(long, value_parser = algorithm_parser())]
+    pub algorithm: Option<Algorithm>,
+    /// The measure: halfplane (exact), random-edge (RMS error over random edges), star (exact),
+    /// l2-star, cd, wd, md (scipy.stats.qmc.discrepancy's; cd, wd and md squared, as scipy's).
+    #[arg(long, value_parser = measure_parser(), default_value = "halfplane")]
+    pub measure: Measure,
     /// Print a JSON object with the value, the exact rational, the witness half-plane and the time.
     #[arg(long)]
     pub json: bool,
@@ -30,6 +36,12 @@ pub struct Args {
 pub fn algorithm_parser() -> impl clap::builder::TypedValueParser<Value = Algorithm> {
     clap::builder::PossibleValuesParser::new(Algorithm::NAMES)
         .map(|s| s.parse::<Algorithm>().expect("one of the possible values"))
+}
+
+/// The measure names, listed in `--help`.
+pub fn measure_parser() -> impl clap::builder::TypedValueParser<Value = Measure> {
+    clap::builder::PossibleValuesParser::new(Measure::NAMES)
+        .map(|s| s.parse::<Measure>().expect("one of the possible values"))
 }
 
 /// Above this many points a sweep shows a progress bar (on a terminal).
@@ -52,34 +64,44 @@ pub fn human_seconds(s: f64) -> String {
 }
 
 pub fn run(args: &Args) -> Result<()> {
+    if args.algorithm.is_some() && args.measure != Measure::HalfPlane {
+        return Err(crate::error::input(format!(
+            "--algorithm chooses how the half-plane discrepancy is computed: it does not apply to --measure {}",
+            args.measure
+        )));
+    }
+    let algorithm = args.algorithm.unwrap_or(Algorithm::Angular);
     let set = read_sample_set(args.file.as_deref())?;
     let n = set.len();
-    if args.algorithm == Algorithm::Brute && brute_estimate_seconds(n) > 60.0 {
+    if args.measure == Measure::HalfPlane && algorithm == Algorithm::Brute && brute_estimate_seconds(n) > 60.0 {
         eprintln!(
             "jaggies: warning: brute is O(n³): about {} for {n} points; angular gives the same exact result in O(n² log n)",
             human_seconds(brute_estimate_seconds(n))
         );
     }
     let start = Instant::now();
-    let options = Options { algorithm: args.algorithm, memory_limit: args.memory_limit, threads: None };
-    // Long runs show a bar: the arrangement always (it is O(n²) memory), a sweep from 20,000 points.
-    let long = args.algorithm == Algorithm::Arrangement || (args.algorithm == Algorithm::Angular && n >= PROGRESS_FROM);
-    let d = if long {
-        let bar = progress::bar(n as u64, &format!("{} on {n} points", args.algorithm));
-        let d = discrepancy_with(&set, &options, &bar)?;
+    let options = Options { algorithm, memory_limit: args.memory_limit, threads: None };
+    // Long runs show a bar: the arrangement always (it is O(n²) memory), the rest from 20,000 points.
+    let long = (args.measure == Measure::HalfPlane && algorithm == Algorithm::Arrangement) || n >= PROGRESS_FROM;
+    let result = if long {
+        let what = if args.measure == Measure::HalfPlane { algorithm.name() } else { args.measure.name() };
+        let bar = progress::bar(args.measure.progress_units(&set), &format!("{what} on {n} points"));
+        let d = measure(&set, args.measure, &options, &bar)?;
         bar.finish_and_clear();
         d
     } else {
-        discrepancy_with(&set, &options, &jaggies::Quiet)?
+        measure(&set, args.measure, &options, &jaggies::Quiet)?
     };
     let seconds = start.elapsed().as_secs_f64();
     if args.json {
-        let mut object = serde_json::to_value(d).expect("a discrepancy serialises");
-        object["algorithm"] = json!(args.algorithm.name());
+        let mut object = serde_json::to_value(result).expect("a result serialises");
+        if let Measured::HalfPlane(_) = result {
+            object["algorithm"] = json!(algorithm.name());
+        }
         object["seconds"] = json!(seconds);
         print_json(&object)
     } else {
         // The shortest text that reads back to the same double.
-        println(&d.value.to_string())
+        println(&result.value().to_string())
     }
 }

@@ -1,4 +1,4 @@
-//! `jaggies search` (best of K by exact discrepancy) and `jaggies optimize`.
+//! `jaggies search` (best of K by exact discrepancy, or another measure) and `jaggies optimize`.
 
 use crate::args::{check_n, kind_parser, SeedArg};
 use crate::error::{input, Result};
@@ -24,6 +24,10 @@ pub struct RunArgs {
     /// Print a JSON object with the discrepancy, the points and the witness.
     #[arg(long)]
     pub json: bool,
+    /// The measure to minimise: halfplane (exact), random-edge, star (exact), l2-star, cd, wd, md.
+    /// The smooth ones (random-edge and scipy's L2 family) are optimised along their gradients.
+    #[arg(long, value_parser = crate::commands::discrepancy::measure_parser(), default_value = "halfplane")]
+    pub measure: jaggies::Measure,
 }
 
 #[derive(clap::Args, Debug)]
@@ -67,9 +71,17 @@ fn report(
     out: Option<OutputFile>,
     seconds: f64,
 ) -> Result<()> {
-    let value = found.discrepancy.value.to_string();
+    let value = found.value().to_string();
     if let Some(file) = out {
-        let comment = format!("{what}: exact half-plane discrepancy {value} = {}", found.discrepancy.exact());
+        let halfplane =
+            format!("exact half-plane discrepancy {} = {}", found.discrepancy.value, found.discrepancy.exact());
+        let comment = match found.measured {
+            jaggies::Measured::HalfPlane(_) => format!("{what}: {halfplane}"),
+            jaggies::Measured::Star(s) => {
+                format!("{what}: exact star discrepancy {value} = {}; {halfplane}", s.exact())
+            }
+            m => format!("{what}: {} {value}; {halfplane}", m.measure()),
+        };
         file.write(format_points(&found.points, Some(&comment)).as_bytes())?;
     }
     if run.json {
@@ -93,7 +105,15 @@ pub fn run_search(args: &SearchArgs) -> Result<()> {
     let start = Instant::now();
     let bar = progress::bar(args.candidates as u64, &format!("best of {} {} sets", args.candidates, args.kind));
     let seed = args.run.seed.seed;
-    let found = BestOf { kind: args.kind, n: args.n, candidates: args.candidates, seed, threads: None }.run(&bar)?;
+    let found = BestOf {
+        kind: args.kind,
+        n: args.n,
+        candidates: args.candidates,
+        seed,
+        threads: None,
+        measure: args.run.measure,
+    }
+    .run(&bar)?;
     bar.finish_and_clear();
     let what = format!("best of {} {} sets of {} points, seed {seed}", args.candidates, args.kind, args.n);
     let extra = json!({ "kind": args.kind.name(), "candidates": args.candidates, "seed": seed });
@@ -125,7 +145,8 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
     let out = args.run.out.as_deref().map(OutputFile::prepare).transpose()?;
     let start = Instant::now();
     let bar = progress::bar(args.evaluations as u64, "optimising");
-    let found = Optimize { evaluations: args.evaluations, seed, threads: None }.run(&start_points, &bar)?;
+    let found = Optimize { evaluations: args.evaluations, seed, threads: None, measure: args.run.measure }
+        .run(&start_points, &bar)?;
     bar.finish_and_clear();
     let what = format!("optimised from {origin} with {} evaluations, seed {seed}", args.evaluations);
     let extra = json!({ "start": origin, "seed": seed });

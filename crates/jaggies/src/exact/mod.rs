@@ -399,6 +399,25 @@ fn wide_line_values(a: Point, b: Point, left: u32, on: u32, n: u32) -> LineValue
     }
 }
 
+/// The exact value of an anchored box `[0, x) × [0, y)` (open) or `[0, x] × [0, y]` (closed) of the
+/// star discrepancy holding `count` of `n` samples: `x·y − count/n` for an open box (too few
+/// points), `count/n − x·y` for a closed one (too many); `None` when that is negative (such a box is
+/// never the maximum, which is at least 0). `x`, `y` are in `[0, 1]`.
+///
+/// With `S` the common scale of `x` and `y`, `x·y = X·Y / 2^2S` for integers `X`, `Y` below
+/// `2^(S+1)`, so the value is `±(n·X·Y − count·2^2S) / (n·2^2S)`: at most `2S + 100` bits.
+pub(crate) fn box_value(x: f64, y: f64, count: u32, n: u32, closed: bool) -> Option<ExactValue> {
+    let scale = common_scale(&[x, y]);
+    let product = scaled::<WIDE>(x, scale).mul(&scaled::<WIDE>(y, scale)).mul_u64(n as u64);
+    let counted = Wide::<WIDE>::from_shifted(count as u64, 2 * scale as u32);
+    let numerator = if closed { counted.sub(&product) } else { product.sub(&counted) };
+    if numerator.is_negative() {
+        return None;
+    }
+    let denominator = Wide::<WIDE>::from_shifted(n as u64, 2 * scale as u32);
+    Some(ExactValue { ratio: Tier::Wide(Box::new(Ratio { numerator, denominator })) })
+}
+
 #[cfg(test)]
 mod tests {
     use super::wide::tests::{big, random_wide};

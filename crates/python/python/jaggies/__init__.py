@@ -27,7 +27,7 @@ from typing import Any, Callable, Optional, Tuple, Union
 import numpy as np
 
 from . import _jaggies
-from ._jaggies import Evaluator, InternalError, Result, Witness, __version__
+from ._jaggies import Evaluator, InternalError, Result, StarWitness, Witness, __version__
 
 __all__ = [
     "Evaluator",
@@ -36,8 +36,11 @@ __all__ = [
     "Witness",
     "__version__",
     "algorithms",
+    "StarWitness",
     "discrepancy",
+    "gradient",
     "halfplane",
+    "measure",
     "kinds",
     "measures",
     "optimize",
@@ -53,16 +56,28 @@ SeedLike = Union[int, np.integer, np.random.Generator]
 #: ``True`` for a progress bar (tqdm when installed), or a callable receiving units done.
 ProgressLike = Union[bool, Callable[[int], Any], None]
 
-_MEASURES = ("halfplane",)
+#: scipy.stats.qmc.discrepancy's method names, which are accepted too.
+_SCIPY_NAMES = {"CD": "cd", "WD": "wd", "MD": "md", "L2-star": "l2-star"}
 
 
 def measures() -> list[str]:
-    """The measures :func:`discrepancy` computes, by the names its ``method`` takes.
+    """The measures :func:`discrepancy` and :func:`measure` compute, by the names ``method`` takes
+    (scipy's ``"CD"``, ``"WD"``, ``"MD"`` and ``"L2-star"`` are accepted too).
+
+    ``halfplane`` and ``star`` are exact (correctly rounded, with a witness); ``random-edge`` is
+    the RMS error over random edges, and ``l2-star``, ``cd``, ``wd``, ``md`` are exactly
+    ``scipy.stats.qmc.discrepancy``'s, ``cd``, ``wd`` and ``md`` squared as scipy returns them.
 
     >>> jaggies.measures()
-    ['halfplane']
+    ['halfplane', 'random-edge', 'star', 'l2-star', 'cd', 'wd', 'md']
     """
-    return list(_MEASURES)
+    return _jaggies.measures()
+
+
+def _method(method: str) -> str:
+    if not isinstance(method, str):
+        raise TypeError(f"method: expected a measure's name, got {type(method).__name__}")
+    return _SCIPY_NAMES.get(method, method)
 
 
 def kinds() -> list[str]:
@@ -216,6 +231,29 @@ def _rows(sample: Any) -> int:
         return 0
 
 
+def measure(
+    sample: Any, *, method: str = "halfplane", workers: Optional[int] = -1, progress: ProgressLike = False
+) -> Result:
+    """A measure of a sample, as a :class:`Result` (see :func:`measures` for the names).
+
+    The result's ``.value`` is the number; for ``halfplane`` and ``star`` ``.exact`` is the exact
+    ``Fraction`` and ``.witness`` what attains it (a half-plane, a box); ``.to_dict()`` is
+    ``jaggies discrepancy --measure METHOD --json``.
+
+    Examples
+    --------
+    >>> r = jaggies.measure(jaggies.sample("grid", 16), method="star")
+    >>> r.exact, r.witness.corner, r.witness.closed
+    (Fraction(15, 64), (0.875, 0.875), True)
+    """
+    method = _method(method)
+    bar, close = _progress(progress, _rows(sample), method)
+    try:
+        return _jaggies.measure(sample, method, _workers(workers), bar)
+    finally:
+        close()
+
+
 def discrepancy(sample: Any, *, method: str = "halfplane", workers: Optional[int] = -1) -> float:
     """A discrepancy of a sample, by the name of the measure (see :func:`measures`).
 
@@ -224,7 +262,9 @@ def discrepancy(sample: Any, *, method: str = "halfplane", workers: Optional[int
     sample : array_like, shape (n, 2)
         The points, every coordinate in ``[0, 1]``.
     method : str
-        ``"halfplane"``: the exact half-plane discrepancy, correctly rounded.
+        ``"halfplane"`` (the default: the exact half-plane discrepancy, correctly rounded),
+        ``"random-edge"``, ``"star"`` (exact), or scipy's ``"l2-star"``, ``"cd"``, ``"wd"``,
+        ``"md"`` (also as ``"L2-star"``, ``"CD"``, ...), equal to ``scipy.stats.qmc.discrepancy``.
     workers : int, optional
         Threads: -1 (the default) for all cores. The value never depends on it.
 
@@ -232,10 +272,26 @@ def discrepancy(sample: Any, *, method: str = "halfplane", workers: Optional[int
     --------
     >>> jaggies.discrepancy([[0.1, 0.6], [0.8, 0.6]])
     0.6
+    >>> points = jaggies.sample("hammersley", 16)
+    >>> from scipy.stats import qmc
+    >>> jaggies.discrepancy(points, method="CD") == qmc.discrepancy(points, method="CD")
+    True
     """
+    method = _method(method)
     if method == "halfplane":
         return halfplane(sample, workers=workers).value
-    raise ValueError(f"method: unknown measure {method!r} (expected one of: {', '.join(_MEASURES)})")
+    return measure(sample, method=method, workers=workers).value
+
+
+def gradient(sample: Any, *, method: str = "random-edge", workers: Optional[int] = -1) -> Tuple[float, np.ndarray]:
+    """A smooth measure's value and its gradient with respect to every point, an ``(n, 2)`` array
+    (``random-edge``, ``l2-star``, ``cd``, ``wd``, ``md``): for optimisers of one's own.
+
+    >>> value, g = jaggies.gradient([[0.3, 0.4], [0.7, 0.6]], method="cd")
+    >>> g.shape
+    (2, 2)
+    """
+    return _jaggies.gradient(sample, _method(method), _workers(workers))
 
 
 def sample(kind: str, n: int, *, seed: Optional[SeedLike] = None, rng: Optional[SeedLike] = None) -> np.ndarray:
@@ -270,8 +326,10 @@ def search(
     rng: Optional[SeedLike] = None,
     workers: Optional[int] = -1,
     progress: ProgressLike = False,
+    measure: str = "halfplane",
 ) -> Tuple[np.ndarray, Result]:
-    """The best of ``candidates`` sets of ``kind``, by exact discrepancy; as ``jaggies search``.
+    """The best of ``candidates`` sets of ``kind``, by exact discrepancy (or another ``measure``);
+    as ``jaggies search``.
 
     Returns ``(points, result)``; ``result.evaluations`` is ``candidates``. The same seed gives
     the same set whatever ``workers`` is.
@@ -287,7 +345,7 @@ def search(
     candidates = _count("candidates", candidates)
     bar, close = _progress(progress, candidates, f"best of {candidates}")
     try:
-        return _jaggies.search(kind, _count("n", n), candidates, _seed(seed, rng), _workers(workers), bar)
+        return _jaggies.search(kind, _count("n", n), candidates, _seed(seed, rng), _workers(workers), bar, _method(measure))
     finally:
         close()
 
@@ -302,11 +360,13 @@ def optimize(
     rng: Optional[SeedLike] = None,
     workers: Optional[int] = -1,
     progress: ProgressLike = False,
+    measure: str = "halfplane",
 ) -> Tuple[np.ndarray, Result]:
-    """Improves a set by simulated annealing on its exact discrepancy; as ``jaggies optimize``.
+    """Improves a set on a measure; as ``jaggies optimize``: simulated annealing for the exact
+    ones (``halfplane``, ``star``), gradient descent for the smooth ones.
 
     Start from ``start`` (an ``(n, 2)`` array) or from ``sample(kind, n, seed=seed)``; spend
-    ``evaluations`` exact evaluations. Returns ``(points, result)``.
+    ``evaluations`` evaluations. Returns ``(points, result)``.
 
     Examples
     --------
@@ -326,7 +386,7 @@ def optimize(
     evaluations = _count("evaluations", evaluations)
     bar, close = _progress(progress, evaluations, f"optimising ({evaluations} evaluations)")
     try:
-        return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar)
+        return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar, _method(measure))
     finally:
         close()
 
