@@ -24,7 +24,7 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// The exact half-plane discrepancy of a sample set, with its witness.
+    /// The exact half-plane discrepancy of a sample set, with its witness (or another measure).
     Discrepancy(commands::discrepancy::Args),
     /// The dual line arrangement of a sample set: counts, levels, and a picture.
     Arrangement(commands::arrangement::Args),
@@ -38,6 +38,8 @@ enum Command {
     Compare(commands::compare::Args),
     /// Draw a pattern in the pixel with its worst half-plane.
     Plot(commands::plot::Args),
+    /// The power spectrum of a set, or of a pattern over realisations: a picture and numbers.
+    Spectrum(commands::spectrum::Args),
     /// Render a scene with any sample pattern.
     Render(commands::render::Args),
     /// The main job: scenes rendered with every kind of pattern, images, errors and a report.
@@ -59,6 +61,7 @@ fn dispatch(command: Command) -> error::Result<()> {
         Command::Optimize(args) => commands::search::run_optimize(&args),
         Command::Compare(args) => commands::compare::run(&args),
         Command::Plot(args) => commands::plot::run(&args),
+        Command::Spectrum(args) => commands::spectrum::run(&args),
         Command::Render(args) => commands::render::run(&args),
         Command::Demo(args) => commands::demo::run(&args),
     }

@@ -793,6 +793,103 @@ impl RustLoop {
     }
 }
 
+/// A power spectrum: the periodogram on the integer frequencies up to `radius`, its radial average
+/// and its anisotropy.
+#[pyclass(module = "jaggies", name = "Spectrum", frozen)]
+struct PySpectrum {
+    spectrum: jaggies::measures::spectrum::Spectrum,
+}
+
+#[pymethods]
+impl PySpectrum {
+    /// The periodogram `P(k)` as a `(2R + 1, 2R + 1)` array: row `k_y + R`, column `k_x + R`.
+    #[getter]
+    fn power<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let side = 2 * self.spectrum.radius + 1;
+        numpy::ndarray::Array2::from_shape_vec((side, side), self.spectrum.power.clone())
+            .map(|a| numpy::IntoPyArray::into_pyarray(a, py))
+            .expect("(2R + 1)² values")
+    }
+
+    /// The radial average over the rings `ρ ≤ |k| < ρ + 1`, `ρ = 0..R` (`k = 0` left out).
+    #[getter]
+    fn radial<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        numpy::PyArray1::from_slice(py, &self.spectrum.radial)
+    }
+
+    /// The anisotropy of each ring: its variance divided by its squared mean.
+    #[getter]
+    fn anisotropy<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray1<f64>> {
+        numpy::PyArray1::from_slice(py, &self.spectrum.anisotropy)
+    }
+
+    /// The largest `|k_x|`, `|k_y|`.
+    #[getter]
+    fn radius(&self) -> usize {
+        self.spectrum.radius
+    }
+
+    /// Points per realisation.
+    #[getter]
+    fn n(&self) -> usize {
+        self.spectrum.n
+    }
+
+    /// Realisations averaged.
+    #[getter]
+    fn realisations(&self) -> usize {
+        self.spectrum.realisations
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Spectrum(n={}, realisations={}, radius={})",
+            self.spectrum.n, self.spectrum.realisations, self.spectrum.radius
+        )
+    }
+}
+
+/// The spectrum of a sample, or of `realisations` sets of `kind`.
+#[pyfunction]
+#[pyo3(signature = (sample, kind, n, realisations, radius, seed, progress))]
+#[allow(clippy::too_many_arguments)]
+fn spectrum(
+    py: Python<'_>,
+    sample: Option<&Bound<'_, PyAny>>,
+    kind: Option<&str>,
+    n: Option<usize>,
+    realisations: usize,
+    radius: Option<usize>,
+    seed: u64,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<PySpectrum> {
+    use jaggies::measures::spectrum::{default_radius, of_kind, spectrum as of_sets};
+    let spectrum = match (sample, kind) {
+        (Some(sample), None) => {
+            if realisations != 1 {
+                return Err(PyValueError::new_err(
+                    "realisations: a sample is one realisation; give kind= to average several",
+                ));
+            }
+            let set = sample_set("sample", sample)?;
+            if let Some(n) = n.filter(|&n| n != set.len()) {
+                return Err(PyValueError::new_err(format!("n: the sample has {} points, not {n}", set.len())));
+            }
+            let radius = radius.unwrap_or_else(|| default_radius(set.len()));
+            let sets = [set.into_points()];
+            run(py, true, progress, |p| of_sets(&sets, radius, p))?
+        }
+        (None, Some(kind)) => {
+            let kind = parse_kind(kind)?;
+            let n = n.ok_or_else(|| PyValueError::new_err("n: the number of points is needed with kind"))?;
+            let radius = radius.unwrap_or_else(|| default_radius(n));
+            run(py, true, progress, |p| of_kind(kind, n, realisations, seed, radius, p))?
+        }
+        _ => return Err(PyValueError::new_err("sample, kind: give a sample, or kind= and n=, not both")),
+    };
+    Ok(PySpectrum { spectrum })
+}
+
 /// Panics inside the library boundary, to test that a panic becomes `InternalError`.
 #[pyfunction]
 fn _panic_for_tests(py: Python<'_>, watched: bool) -> PyResult<()> {
@@ -809,6 +906,7 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyStarWitness>()?;
     m.add_class::<PyEvaluator>()?;
     m.add_class::<RustLoop>()?;
+    m.add_class::<PySpectrum>()?;
     for f in [
         wrap_pyfunction!(halfplane, m)?,
         wrap_pyfunction!(measure, m)?,
@@ -820,6 +918,7 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(strata, m)?,
         wrap_pyfunction!(candidate_seed_py, m)?,
         wrap_pyfunction!(search, m)?,
+        wrap_pyfunction!(spectrum, m)?,
         wrap_pyfunction!(optimize, m)?,
         wrap_pyfunction!(_panic_for_tests, m)?,
     ] {

@@ -149,3 +149,34 @@ def test_search_and_optimize_on_a_measure_equal_the_command_line(cli, method):
     assert result.to_dict()["points"] == theirs["points"]
     assert result.value == theirs["discrepancy"] < jaggies.discrepancy(start, method=method)
     assert result.halfplane == jaggies.discrepancy(points)
+
+
+def test_the_periodogram_is_the_direct_sum():
+    points = jaggies.sample("random", 50, seed=8)
+    s = jaggies.spectrum(points, radius=6)
+    k = np.arange(-6, 7)
+    ky, kx = np.meshgrid(k, k, indexing="ij")
+    phase = -2j * np.pi * (kx[..., None] * points[:, 0] + ky[..., None] * points[:, 1])
+    direct = np.abs(np.exp(phase).sum(axis=-1)) ** 2 / len(points)
+    assert np.allclose(s.power, direct, rtol=1e-10, atol=1e-12)
+    # Rings: the mean of the direct values with ρ ≤ |k| < ρ + 1.
+    radius = np.sqrt(kx**2 + ky**2)
+    for rho in range(1, 6):
+        ring = (radius >= rho) & (radius < rho + 1)
+        assert s.radial[rho] == pytest.approx(direct[ring].mean(), rel=1e-10)
+        assert s.anisotropy[rho] == pytest.approx(direct[ring].var() / direct[ring].mean() ** 2, rel=1e-8, abs=1e-12)
+
+
+def test_spectra_equal_the_command_line(cli):
+    code, out, err = run_cli(cli, "spectrum", "--kind", "poisson", "-n", "64", "--realisations", "3", "--radius", "12", "--seed", "5", "--json")
+    assert code == 0, err
+    theirs = json.loads(out)
+    s = jaggies.spectrum(kind="poisson", n=64, realisations=3, radius=12, seed=5)
+    assert s.power.tolist() == theirs["power"]
+    assert s.radial.tolist() == theirs["radial"] and s.anisotropy.tolist() == theirs["anisotropy"]
+    with pytest.raises(ValueError, match="realisations: at least one"):
+        jaggies.spectrum(kind="poisson", n=64, realisations=0)
+    with pytest.raises(ValueError, match="radius: 10000 needs"):
+        jaggies.spectrum(kind="poisson", n=64, radius=10000)
+    with pytest.raises(ValueError, match="give a sample, or kind= and n="):
+        jaggies.spectrum()

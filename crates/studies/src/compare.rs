@@ -316,7 +316,12 @@ impl Table {
             })
             .collect();
         draw_figure(format, loglog::WIDTH + 260.0, loglog::HEIGHT, |p| {
-            loglog::draw(p, &format!("{} (mean over runs)", measure_words(self.settings.measure)), &series)
+            loglog::draw(
+                p,
+                &format!("{} (mean over runs)", measure_words(self.settings.measure)),
+                self.settings.measure.name(),
+                &series,
+            )
         })
     }
 }

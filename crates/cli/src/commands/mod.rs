@@ -6,3 +6,4 @@ pub mod plot;
 pub mod render;
 pub mod sample;
 pub mod search;
+pub mod spectrum;

@@ -137,6 +137,32 @@ pub fn spectrum(sets: &[Vec<Point>], radius: usize, progress: &dyn Progress) -> 
     Ok(Spectrum { radius, n, realisations: sets.len(), power, radial, anisotropy })
 }
 
+/// The default radius for `n` points: `4⌈√n⌉`, at least 16 (blue noise's peak is near `√n`).
+pub fn default_radius(n: usize) -> usize {
+    (4 * (n as f64).sqrt().ceil() as usize).max(16)
+}
+
+/// The spectrum of `realisations` sets of `kind` with `n` points, realisation `r` drawn with
+/// [`crate::search::candidate_seed`]`(seed, r)`, averaged; one progress unit per realisation.
+pub fn of_kind(
+    kind: crate::sampling::Kind,
+    n: usize,
+    realisations: usize,
+    seed: u64,
+    radius: usize,
+    progress: &dyn Progress,
+) -> Result<Spectrum, Error> {
+    check_radius(radius)?;
+    crate::sampling::check_points(n)?;
+    if realisations == 0 {
+        return Err(Error::InvalidArgument { name: "realisations", message: "at least one realisation".into() });
+    }
+    let sets: Vec<Vec<Point>> = (0..realisations)
+        .map(|r| crate::sampling::generate(kind, n, crate::search::candidate_seed(seed, r)).map(|s| s.into_points()))
+        .collect::<Result<_, _>>()?;
+    spectrum(&sets, radius, progress)
+}
+
 /// The mean and the anisotropy of every ring `ρ ≤ |k| < ρ + 1`, `ρ < R`.
 fn rings(power: &[f64], radius: usize) -> (Vec<f64>, Vec<f64>) {
     let r = radius as i64;

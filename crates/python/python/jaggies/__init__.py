@@ -27,7 +27,7 @@ from typing import Any, Callable, Optional, Tuple, Union
 import numpy as np
 
 from . import _jaggies
-from ._jaggies import Evaluator, InternalError, Result, StarWitness, Witness, __version__
+from ._jaggies import Evaluator, InternalError, Result, Spectrum, StarWitness, Witness, __version__
 
 __all__ = [
     "Evaluator",
@@ -36,6 +36,7 @@ __all__ = [
     "Witness",
     "__version__",
     "algorithms",
+    "Spectrum",
     "StarWitness",
     "discrepancy",
     "gradient",
@@ -47,6 +48,7 @@ __all__ = [
     "plot",
     "sample",
     "search",
+    "spectrum",
     "strata",
 ]
 
@@ -387,6 +389,51 @@ def optimize(
     bar, close = _progress(progress, evaluations, f"optimising ({evaluations} evaluations)")
     try:
         return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar, _method(measure))
+    finally:
+        close()
+
+
+def spectrum(
+    sample: Any = None,
+    *,
+    kind: Optional[str] = None,
+    n: Optional[int] = None,
+    realisations: int = 1,
+    radius: Optional[int] = None,
+    seed: Optional[SeedLike] = None,
+    rng: Optional[SeedLike] = None,
+    progress: ProgressLike = False,
+) -> Spectrum:
+    """The power spectrum of a sample, or of ``realisations`` sets of ``kind`` averaged; as
+    ``jaggies spectrum``.
+
+    ``P(k) = |Σ_j exp(−2πi k·p_j)|² / n`` on the integer frequencies ``|k_x|, |k_y| ≤ radius``
+    (default ``4⌈√n⌉``, at least 16); ``.power`` is the ``(2R + 1, 2R + 1)`` periodogram (row
+    ``k_y + R``, column ``k_x + R``), ``.radial`` its average over the rings ``ρ ≤ |k| < ρ + 1``
+    and ``.anisotropy`` their variance over the squared mean. Realisation ``r`` of a kind is drawn
+    with the seed of search candidate ``r``.
+
+    Examples
+    --------
+    >>> s = jaggies.spectrum(kind="jittered", n=64, realisations=8, radius=16, seed=1)
+    >>> s.power.shape, s.radial.shape
+    ((33, 33), (16,))
+    >>> bool(s.radial[1] < 0.5 < s.radial[15])   # blue noise: little power at low frequencies
+    True
+    """
+    if realisations != 1 or kind is not None:
+        realisations = _count("realisations", realisations)
+    bar, close = _progress(progress, realisations, "spectrum")
+    try:
+        return _jaggies.spectrum(
+            sample,
+            kind,
+            None if n is None else _count("n", n),
+            realisations,
+            None if radius is None else _count("radius", radius),
+            _seed(seed, rng),
+            bar,
+        )
     finally:
         close()
 

@@ -26,9 +26,9 @@ pub const PALETTE: [&str; 17] = [
     "#800000", "#808000", "#000075", "#a9a9a9", "#bcbd22", "#17becf", "#ff7f0e",
 ];
 
-/// Draws the series and the `n^(-1/2)` and `n^(-3/4)` reference slopes (both through the first
+/// Draws the series (`axis` names their values) and the `n^(-1/2)` and `n^(-3/4)` reference slopes (both through the first
 /// series' first point: for the grid, `n^(-1/2)` is its own law `1/(2√n)`), with a legend.
-pub fn draw(p: &mut dyn Painter, title: &str, series: &[Series]) {
+pub fn draw(p: &mut dyn Painter, title: &str, axis: &str, series: &[Series]) {
     let (left, top, plot_w, plot_h) = (80.0, 50.0, 560.0, 520.0);
     p.rect(0.0, 0.0, WIDTH, HEIGHT, Rgb::WHITE);
     p.text((left + plot_w / 2.0, 25.0), 16.0, Anchor::Middle, Rgb::BLACK, title);
@@ -73,7 +73,7 @@ pub fn draw(p: &mut dyn Painter, title: &str, series: &[Series]) {
     }
     p.frame(left, top, plot_w, plot_h, Rgb(60, 60, 60), 1.0);
     p.text((left + plot_w / 2.0, top + plot_h + 40.0), 14.0, Anchor::Middle, Rgb::BLACK, "n (points per pixel)");
-    p.text((left, top - 12.0), 13.0, Anchor::Start, Rgb::BLACK, "half-plane discrepancy");
+    p.text((left, top - 12.0), 13.0, Anchor::Start, Rgb::BLACK, axis);
     let references = [(-0.5, "n^(-1/2)"), (-0.75, "n^(-3/4)")]
         .map(|(exponent, label)| (to(anchor.0, reference(exponent, anchor.0)), to(n1, reference(exponent, n1)), label));
     for (a, b, _) in references {

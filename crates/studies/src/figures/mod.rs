@@ -7,4 +7,5 @@ pub mod canvas;
 pub mod loglog;
 pub mod painter;
 pub mod pattern;
+pub mod spectrum;
 pub mod svg;

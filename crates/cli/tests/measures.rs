@@ -1,0 +1,157 @@
+//! The measures on the command line: `--measure` everywhere a measure is named, `spectrum`, and
+//! their bad input (exit code 2, a message that says what and where).
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn jaggies(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_jaggies"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the jaggies binary runs");
+    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
+    child.wait_with_output().unwrap()
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8(bytes.to_vec()).unwrap()
+}
+
+fn temp_dir() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("jaggies-cli-measures-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const GRID_4: &str = "0.125 0.125\n0.375 0.125\n0.625 0.125\n0.875 0.125\n0.125 0.375\n0.375 0.375\n0.625 0.375\n\
+0.875 0.375\n0.125 0.625\n0.375 0.625\n0.625 0.625\n0.875 0.625\n0.125 0.875\n0.375 0.875\n0.625 0.875\n0.875 0.875\n";
+
+#[test]
+fn the_star_discrepancy_of_the_grid_is_printed_exactly_with_its_box() {
+    let o = jaggies(&["discrepancy", "--measure", "star", "--json"], GRID_4);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // The closed box [0, 7/8]² holds all 16 points in 49/64 of the pixel.
+    assert_eq!(v["exact"], "15/64");
+    assert_eq!(v["measure"], "star");
+    assert_eq!(v["witness"]["corner"], serde_json::json!([0.875, 0.875]));
+    assert_eq!(v["witness"]["count"], 16);
+    let plain = jaggies(&["discrepancy", "--measure", "star"], GRID_4);
+    assert_eq!(text(&plain.stdout).trim(), "0.234375");
+}
+
+#[test]
+fn every_measure_prints_a_value_and_the_smooth_ones_say_if_they_are_squares() {
+    for (measure, squared) in [("random-edge", false), ("l2-star", false), ("cd", true), ("wd", true), ("md", true)] {
+        let o = jaggies(&["discrepancy", "--measure", measure, "--json"], GRID_4);
+        assert!(o.status.success(), "{measure}: {}", text(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(v["measure"], measure);
+        assert_eq!(v["squared"], squared, "{measure}");
+        assert!(v["discrepancy"].as_f64().unwrap() > 0.0);
+        assert!(v.get("witness").is_none(), "{measure} has no witness");
+    }
+}
+
+#[test]
+fn bad_measures_and_spectra_are_usage_errors() {
+    let dir = temp_dir();
+    let png = dir.join("s.png");
+    let png = png.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["discrepancy", "--measure", "l3"], "invalid value 'l3' for '--measure"),
+        (vec!["discrepancy", "--measure", "cd", "--algorithm", "brute"], "does not apply to --measure cd"),
+        (vec!["search", "--kind", "grid", "-n", "4", "--candidates", "2", "--measure", "nope"], "--measure"),
+        (vec!["compare", "--measure", "x"], "--measure"),
+        (
+            vec!["spectrum", "--kind", "jittered", "-n", "16", "--realisations", "0", "--out", png],
+            "--realisations: at least one",
+        ),
+        (vec!["spectrum", "--kind", "jittered", "-n", "16", "--radius", "5000", "--out", png], "--radius: 5000 needs"),
+        (
+            vec!["spectrum", "--kind", "jittered", "-n", "16", "--radius", "0", "--out", png],
+            "--radius: must be at least 1",
+        ),
+        (vec!["spectrum", "--kind", "jittered", "-n", "16"], "give --out spectrum.png"),
+        (vec!["spectrum", "--kind", "jittered", "--out", png], "-n"),
+        (vec!["spectrum", "--kind", "squares", "-n", "4", "--out", png], "squares"),
+        (vec!["spectrum", "--realisations", "3", "--json", "-"], "--realisations: a file is one realisation"),
+        (vec!["spectrum", "--out", "s.gif", "-"], "must end in .png or .svg"),
+    ];
+    for (args, message) in cases {
+        let o = jaggies(&args, GRID_4);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stderr));
+        assert!(text(&o.stderr).contains(message), "{args:?}: {}", text(&o.stderr));
+    }
+    assert!(!std::path::Path::new(png).exists(), "no partial picture");
+}
+
+#[test]
+fn spectrum_writes_a_picture_and_numbers() {
+    let dir = temp_dir();
+    let png = dir.join("spectrum.png");
+    let o = jaggies(
+        &[
+            "spectrum",
+            "--kind",
+            "jittered",
+            "-n",
+            "64",
+            "--realisations",
+            "4",
+            "--radius",
+            "16",
+            "--out",
+            png.to_str().unwrap(),
+            "--json",
+        ],
+        "",
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(&std::fs::read(&png).unwrap()[..8], b"\x89PNG\r\n\x1a\n");
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["power"].as_array().unwrap().len(), 33);
+    assert_eq!(v["radial"].as_array().unwrap().len(), 16);
+    assert_eq!(v["realisations"], 4);
+    // The 4 × 4 grid from a file: power n at multiples of 4, nothing elsewhere.
+    let o = jaggies(&["spectrum", "--radius", "4", "--json", "-"], GRID_4);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let p = |ky: usize, kx: usize| v["power"][ky][kx].as_f64().unwrap();
+    assert!((p(8, 8) - 16.0).abs() < 1e-9 && (p(4, 8) - 16.0).abs() < 1e-9 && p(5, 6) < 1e-20);
+}
+
+#[test]
+fn optimize_on_the_star_discrepancy_improves_and_writes_both_values() {
+    let dir = temp_dir();
+    let out = dir.join("star.txt");
+    let o = jaggies(
+        &[
+            "optimize",
+            "-n",
+            "16",
+            "--kind",
+            "jittered",
+            "--evaluations",
+            "2000",
+            "--measure",
+            "star",
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ],
+        "",
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let start = jaggies(&["sample", "jittered", "-n", "16"], "");
+    let before = jaggies(&["discrepancy", "--measure", "star"], &text(&start.stdout));
+    assert!(v["discrepancy"].as_f64().unwrap() < text(&before.stdout).trim().parse::<f64>().unwrap());
+    // The file's comment names both, and re-measuring the file gives the same star value.
+    let file = std::fs::read_to_string(&out).unwrap();
+    assert!(file.contains("exact star discrepancy") && file.contains("exact half-plane discrepancy"));
+    let again = jaggies(&["discrepancy", "--measure", "star", out.to_str().unwrap()], "");
+    assert_eq!(text(&again.stdout).trim().parse::<f64>().unwrap(), v["discrepancy"].as_f64().unwrap());
+}
