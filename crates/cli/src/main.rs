@@ -40,6 +40,8 @@ enum Command {
     Plot(commands::plot::Args),
     /// The power spectrum of a set, or of a pattern over realisations: a picture and numbers.
     Spectrum(commands::spectrum::Args),
+    /// Which measure predicts the pixel errors on edges: a table, correlations and scatter plots.
+    Study(commands::study::Args),
     /// Render a scene with any sample pattern.
     Render(commands::render::Args),
     /// The main job: scenes rendered with every kind of pattern, images, errors and a report.
@@ -62,6 +64,7 @@ fn dispatch(command: Command) -> error::Result<()> {
         Command::Compare(args) => commands::compare::run(&args),
         Command::Plot(args) => commands::plot::run(&args),
         Command::Spectrum(args) => commands::spectrum::run(&args),
+        Command::Study(args) => commands::study::run(&args),
         Command::Render(args) => commands::render::run(&args),
         Command::Demo(args) => commands::demo::run(&args),
     }

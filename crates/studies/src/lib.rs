@@ -14,3 +14,4 @@ pub mod compare;
 pub mod demo;
 pub mod figures;
 pub mod patterns;
+pub mod predict;

@@ -43,28 +43,37 @@ pub fn run(args: &Args) -> Result<()> {
     };
     std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
     // Every output is checked before the work, and written atomically after it.
-    let outputs: Vec<OutputFile> = ["patterns.png", "patterns.md", "patterns.csv", "patterns.json"]
+    // The half-plane comparison is `patterns.*`; another measure's `patterns-<measure>.*`, beside it.
+    let stem = match args.measure {
+        jaggies::Measure::HalfPlane => "patterns".to_string(),
+        m => format!("patterns-{m}"),
+    };
+    let outputs: Vec<OutputFile> = ["png", "md", "csv", "json"]
         .iter()
-        .map(|name| OutputFile::prepare(&args.out.join(name)))
+        .map(|extension| OutputFile::prepare(&args.out.join(format!("{stem}.{extension}"))))
         .collect::<Result<_>>()?;
     let bar = progress::bar(comparison.units(), "comparing patterns");
     let table = comparison.run(&bar)?;
     bar.finish_and_clear();
     let sizes = args.sizes.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(",");
+    let measure = match args.measure {
+        jaggies::Measure::HalfPlane => String::new(),
+        m => format!(" --measure {m}"),
+    };
     let command = format!(
-        "jaggies compare --out {} --sizes {sizes} --seeds {} --candidates {} --search-seeds {}",
+        "jaggies compare --out {} --sizes {sizes} --seeds {} --candidates {} --search-seeds {}{measure}",
         args.out.display(),
         args.seeds,
         args.candidates,
         args.search_seeds
     );
-    let md = table.markdown(&command, "patterns.png");
+    let md = table.markdown(&command, &format!("{stem}.png"));
     let json = serde_json::to_string_pretty(&table.json()).expect("JSON of numbers and strings");
     let png = table.plot(Format::Png);
     for (file, bytes) in outputs.into_iter().zip([&png[..], md.as_bytes(), table.csv().as_bytes(), json.as_bytes()]) {
         file.write(bytes)?;
     }
     print(&md)?;
-    eprintln!("wrote {}/patterns.{{md,csv,json,png}} in {:.1} s", args.out.display(), table.seconds);
+    eprintln!("wrote {}/{stem}.{{md,csv,json,png}} in {:.1} s", args.out.display(), table.seconds);
     Ok(())
 }

@@ -7,3 +7,4 @@ pub mod render;
 pub mod sample;
 pub mod search;
 pub mod spectrum;
+pub mod study;
