@@ -157,3 +157,26 @@ fn in_the_demo_no_fixed_pattern_errs_on_an_edge_by_more_than_its_discrepancy() {
     let again = Demo { threads: Some(1), ..demo }.run(&jaggies::Quiet).unwrap();
     assert_eq!(again.files(), report.files());
 }
+
+#[test]
+fn a_comparison_by_another_measure_tabulates_that_measure() {
+    use jaggies::measures::{star, Measure};
+    let comparison = Comparison { measure: Measure::Star, ..small_comparison(2) };
+    let table = comparison.run(&jaggies::Quiet).unwrap();
+    for row in table.rows.iter().filter(|r| !r.searched) {
+        let kind: Kind = row.name.parse().unwrap();
+        for (cell, &n) in row.cells.iter().zip(&table.settings.sizes) {
+            let seeds = if kind.is_random() { 2 } else { 1 };
+            // Against the star discrepancy's O(n³) brute force.
+            let expected: Vec<f64> =
+                (0..seeds).map(|s| star::brute(generate(kind, n, s).unwrap().points()).value).collect();
+            assert_eq!(cell.values, expected, "{kind} n = {n}");
+        }
+    }
+    let md = table.markdown("jaggies compare --measure star", "patterns-star.png");
+    assert!(md.starts_with("# Sample patterns by exact star discrepancy"));
+    assert!(!md.contains("theory: 1/(2√n)"), "the grid's half-plane law is not the star's");
+    // A smooth measure: the searches descend its gradient, and the table says so.
+    let cd = Comparison { measure: Measure::Centered, ..small_comparison(1) }.run(&jaggies::Quiet).unwrap();
+    assert!(cd.markdown("c", "p.png").contains("gradient descent"));
+}

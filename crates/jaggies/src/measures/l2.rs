@@ -55,9 +55,11 @@ trait Kernel: Sync {
     const SQUARE_ROOT: bool;
     fn a(t: f64) -> f64;
     fn a_prime(t: f64) -> f64;
-    fn b(s: f64x4, t: f64x4) -> f64x4;
+    /// `B(s, t)`, given also `cs = |s − ½|` and `ct = |t − ½|` (computed once per point).
+    fn b(s: f64x4, t: f64x4, cs: f64x4, ct: f64x4) -> f64x4;
     fn b1(s: f64, t: f64) -> f64 {
-        Self::b(f64x4::splat(s), f64x4::splat(t)).to_array()[0]
+        let (cs, ct) = (f64x4::splat((s - 0.5).abs()), f64x4::splat((t - 0.5).abs()));
+        Self::b(f64x4::splat(s), f64x4::splat(t), cs, ct).to_array()[0]
     }
     /// `∂B/∂s`, averaged over the two sides at a tie.
     fn b_ds(s: f64, t: f64) -> f64;
@@ -89,7 +91,7 @@ impl Kernel for L2Star {
     fn a_prime(t: f64) -> f64 {
         -2.0 * t
     }
-    fn b(s: f64x4, t: f64x4) -> f64x4 {
+    fn b(s: f64x4, t: f64x4, _: f64x4, _: f64x4) -> f64x4 {
         f64x4::ONE - s.max(t)
     }
     fn b_ds(s: f64, t: f64) -> f64 {
@@ -114,9 +116,9 @@ impl Kernel for Centered {
     fn a_prime(t: f64) -> f64 {
         0.5 * sign(t - 0.5) - (t - 0.5)
     }
-    fn b(s: f64x4, t: f64x4) -> f64x4 {
+    fn b(s: f64x4, t: f64x4, cs: f64x4, ct: f64x4) -> f64x4 {
         let half = f64x4::splat(0.5);
-        f64x4::ONE + half * (s - half).abs() + half * (t - half).abs() - half * (s - t).abs()
+        f64x4::ONE + half * cs + half * ct - half * (s - t).abs()
     }
     fn b_ds(s: f64, t: f64) -> f64 {
         0.5 * sign(s - 0.5) - 0.5 * sign(s - t)
@@ -133,7 +135,7 @@ impl Kernel for WrapAround {
     fn a_prime(_: f64) -> f64 {
         0.0
     }
-    fn b(s: f64x4, t: f64x4) -> f64x4 {
+    fn b(s: f64x4, t: f64x4, _: f64x4, _: f64x4) -> f64x4 {
         let d = (s - t).abs();
         f64x4::splat(1.5) - d + d * d
     }
@@ -153,26 +155,124 @@ impl Kernel for Mixture {
     fn a_prime(t: f64) -> f64 {
         -0.25 * sign(t - 0.5) - 0.5 * (t - 0.5)
     }
-    fn b(s: f64x4, t: f64x4) -> f64x4 {
+    fn b(s: f64x4, t: f64x4, cs: f64x4, ct: f64x4) -> f64x4 {
         let (half, quarter) = (f64x4::splat(0.5), f64x4::splat(0.25));
         let d = (s - t).abs();
-        f64x4::splat(15.0 / 8.0) - quarter * (s - half).abs() - quarter * (t - half).abs() - f64x4::splat(0.75) * d
-            + half * d * d
+        f64x4::splat(15.0 / 8.0) - quarter * cs - quarter * ct - f64x4::splat(0.75) * d + half * d * d
     }
     fn b_ds(s: f64, t: f64) -> f64 {
         -0.25 * sign(s - 0.5) - 0.75 * sign(s - t) + (s - t)
     }
 }
 
+/// A double-double: `hi + lo` exactly, `|lo| ≤ ulp(hi)/2`, for sums that must not lose bits.
+#[derive(Clone, Copy, Default)]
+struct DoubleDouble {
+    hi: f64,
+    lo: f64,
+}
+
+impl DoubleDouble {
+    fn add(self, v: f64) -> DoubleDouble {
+        // TwoSum of hi and v, then the low parts.
+        let s = self.hi + v;
+        let back = s - self.hi;
+        let e = (self.hi - (s - back)) + (v - back);
+        let lo = self.lo + e;
+        let hi = s + lo;
+        DoubleDouble { hi, lo: lo - (hi - s) }
+    }
+
+    fn plus(self, o: DoubleDouble) -> DoubleDouble {
+        self.add(o.hi).add(o.lo)
+    }
+
+    fn minus(self, o: DoubleDouble) -> DoubleDouble {
+        self.add(-o.hi).add(-o.lo)
+    }
+
+    fn value(self) -> f64 {
+        self.hi + self.lo
+    }
+}
+
+/// `Σ_{i,j} (1 − max(x_i, x_j))·(1 − max(y_i, y_j))` over all ordered pairs in `O(n log n)`.
+///
+/// In increasing `x`, the pairs of `p_i` with the points before it (`x_j ≤ x_i`) contribute
+/// `(1 − x_i)·[(1 − y_i)·#{j : y_j ≤ y_i} + Σ_{j : y_j > y_i} (1 − y_j)]`, both read off a Fenwick
+/// tree over the ranks of `y` holding counts and double-double sums of `1 − y_j`. The sums are
+/// as accurate as the `O(n²)` loop's (the same products, added without loss); it is its oracle in
+/// the tests.
+fn l2_star_pair_sum(xs: &[f64], ys: &[f64]) -> f64 {
+    let n = xs.len();
+    let mut distinct: Vec<f64> = ys.to_vec();
+    distinct.sort_by(f64::total_cmp);
+    distinct.dedup();
+    let rank = |y: f64| distinct.partition_point(|&d| d < y);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| xs[i].total_cmp(&xs[j]));
+    let size = distinct.len();
+    let mut counts = vec![0u64; size + 1];
+    let mut sums = vec![DoubleDouble::default(); size + 1];
+    let mut total = DoubleDouble::default();
+    let (mut earlier, mut diagonal) = (Sum::default(), Sum::default());
+    for &i in &order {
+        let (x, y) = (xs[i], ys[i]);
+        let r = rank(y) + 1; // 1-based, and the points with y_j ≤ y_i are ranks ≤ r
+        let (mut below, mut below_sum) = (0u64, DoubleDouble::default());
+        let mut k = r;
+        while k > 0 {
+            below += counts[k];
+            below_sum = below_sum.plus(sums[k]);
+            k &= k - 1;
+        }
+        let above_sum = total.minus(below_sum).value();
+        earlier.add((1.0 - x) * ((1.0 - y) * below as f64 + above_sum));
+        diagonal.add((1.0 - x) * (1.0 - y));
+        let mut k = r;
+        while k <= size {
+            counts[k] += 1;
+            sums[k] = sums[k].add(1.0 - y);
+            k += k & k.wrapping_neg();
+        }
+        total = total.add(1.0 - y);
+    }
+    let mut all = Sum::default();
+    all.add(diagonal.value());
+    all.add(2.0 * earlier.value());
+    all.value()
+}
+
 /// `Q` (before any square root).
 fn quadratic<K: Kernel>(xs: &[f64], ys: &[f64], progress: &dyn Progress) -> Result<f64, Cancelled> {
     let n = xs.len() as f64;
-    let (mut single, mut diagonal) = (Sum::default(), Sum::default());
+    let mut single = Sum::default();
     for (&x, &y) in xs.iter().zip(ys) {
         single.add(K::a(x) * K::a(y));
+    }
+    if K::SQUARE_ROOT {
+        // L2-star: the pair sum in O(n log n) (its O(n²) form below is the oracle in the tests).
+        let pairs = l2_star_pair_sum(xs, ys);
+        if !progress.advance(xs.len() as u64) {
+            return Err(Cancelled);
+        }
+        let mut total = Sum::default();
+        total.add(K::C);
+        total.add(K::ALPHA / n * single.value());
+        total.add(pairs / (n * n));
+        return Ok(total.value());
+    }
+    let mut diagonal = Sum::default();
+    for (&x, &y) in xs.iter().zip(ys) {
         diagonal.add(K::b1(x, x) * K::b1(y, y));
     }
-    let upper = pairs::upper_triangle(xs, ys, |xi, yi, xj, yj| K::b(xi, xj) * K::b(yi, yj), progress)?;
+    let cx: Vec<f64> = xs.iter().map(|x| (x - 0.5).abs()).collect();
+    let cy: Vec<f64> = ys.iter().map(|y| (y - 0.5).abs()).collect();
+    let upper = pairs::upper_triangle(
+        [xs, ys, &cx, &cy],
+        |p, q| K::b(p[0], q[0], p[2], q[2]) * K::b(p[1], q[1], p[3], q[3]),
+        progress,
+    )?;
     let mut total = Sum::default();
     total.add(K::C);
     total.add(K::ALPHA / n * single.value());
@@ -233,5 +333,39 @@ pub(crate) fn with_gradient(
         Family::Centered => gradient_of::<Centered>(xs, ys, progress),
         Family::WrapAround => gradient_of::<WrapAround>(xs, ys, progress),
         Family::Mixture => gradient_of::<Mixture>(xs, ys, progress),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::progress::Quiet;
+
+    /// The O(n log n) L2-star pair sum against the O(n²) loop, on sets with ties in x and in y.
+    #[test]
+    fn the_fenwick_pair_sum_is_the_pair_loop() {
+        let mut rng = crate::sampling::rng::Rng::new(3);
+        for n in [1usize, 2, 5, 64, 333, 1000] {
+            let xs: Vec<f64> = (0..n).map(|i| if i % 7 == 0 { 0.5 } else { rng.unit() }).collect();
+            let ys: Vec<f64> = (0..n).map(|i| if i % 5 == 0 { (i % 3) as f64 / 2.0 } else { rng.unit() }).collect();
+            let cx: Vec<f64> = xs.iter().map(|x| (x - 0.5).abs()).collect();
+            let cy: Vec<f64> = ys.iter().map(|y| (y - 0.5).abs()).collect();
+            let upper = pairs::upper_triangle(
+                [&xs[..], &ys[..], &cx, &cy],
+                |p, q| L2Star::b(p[0], q[0], p[2], q[2]) * L2Star::b(p[1], q[1], p[3], q[3]),
+                &Quiet,
+            )
+            .unwrap();
+            let mut diagonal = Sum::default();
+            for (&x, &y) in xs.iter().zip(&ys) {
+                diagonal.add(L2Star::b1(x, x) * L2Star::b1(y, y));
+            }
+            let loop_sum = diagonal.value() + 2.0 * upper;
+            let fenwick = l2_star_pair_sum(&xs, &ys);
+            assert!(
+                (fenwick - loop_sum).abs() <= 1e-15 * loop_sum.abs().max(1.0),
+                "n = {n}: {fenwick} against {loop_sum}"
+            );
+        }
     }
 }

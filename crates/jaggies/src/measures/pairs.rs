@@ -68,28 +68,38 @@ impl LaneSum {
     }
 }
 
-/// `Σ_{i<j} kernel(p_i, p_j)` for the points `(xs[i], ys[i])`, reporting each row to `progress`
-/// (`n` units in all). `kernel` takes `(x_i, y_i, x_j, y_j)` four pairs at a time.
-pub(crate) fn upper_triangle<K>(xs: &[f64], ys: &[f64], kernel: K, progress: &dyn Progress) -> Result<f64, Cancelled>
+/// `Σ_{i<j} kernel(p_i, p_j)` over the points whose `C` columns are `columns` (coordinates, and any
+/// per-point values a kernel precomputes), reporting each row to `progress` (`n` units in all).
+/// `kernel` takes the columns of `p_i` (splatted) and of four `p_j` at a time.
+pub(crate) fn upper_triangle<const C: usize, K>(
+    columns: [&[f64]; C],
+    kernel: K,
+    progress: &dyn Progress,
+) -> Result<f64, Cancelled>
 where
-    K: Fn(f64x4, f64x4, f64x4, f64x4) -> f64x4 + Sync,
+    K: Fn(&[f64x4; C], &[f64x4; C]) -> f64x4 + Sync,
 {
-    let n = xs.len();
-    debug_assert_eq!(n, ys.len());
+    let n = columns[0].len();
+    debug_assert!(columns.iter().all(|c| c.len() == n));
     let row = |i: usize| -> Result<f64, Cancelled> {
-        let (xi, yi) = (f64x4::splat(xs[i]), f64x4::splat(ys[i]));
+        let pi: [f64x4; C] = std::array::from_fn(|c| f64x4::splat(columns[c][i]));
         let mut lanes = LaneSum::ZERO;
         let mut j = i + 1;
         while j + 4 <= n {
-            let xj = f64x4::from([xs[j], xs[j + 1], xs[j + 2], xs[j + 3]]);
-            let yj = f64x4::from([ys[j], ys[j + 1], ys[j + 2], ys[j + 3]]);
-            lanes.add(kernel(xi, yi, xj, yj));
+            let pj: [f64x4; C] = std::array::from_fn(|c| {
+                let four: [f64; 4] = columns[c][j..j + 4].try_into().expect("four values");
+                f64x4::from(four)
+            });
+            lanes.add(kernel(&pi, &pj));
             j += 4;
         }
         let mut total = Sum::default();
         total.add(lanes.value());
+        // The last few pairs one at a time (lane 0 of a splat).
+        #[allow(clippy::needless_range_loop)]
         for k in j..n {
-            total.add(kernel(xi, yi, f64x4::splat(xs[k]), f64x4::splat(ys[k])).to_array()[0]);
+            let pk: [f64x4; C] = std::array::from_fn(|c| f64x4::splat(columns[c][k]));
+            total.add(kernel(&pi, &pk).to_array()[0]);
         }
         if progress.advance(1) {
             Ok(total.value())
@@ -141,7 +151,7 @@ mod tests {
     fn the_triangle_sum_is_every_pair_once_whatever_the_threads() {
         let xs: Vec<f64> = (0..1000).map(|i| ((i * 37) % 1000) as f64 / 1000.0).collect();
         let ys: Vec<f64> = (0..1000).map(|i| ((i * 91) % 1000) as f64 / 1000.0).collect();
-        let kernel = |a: f64x4, b: f64x4, c: f64x4, d: f64x4| (a - c).abs() + (b - d).abs();
+        let kernel = |p: &[f64x4; 2], q: &[f64x4; 2]| (p[0] - q[0]).abs() + (p[1] - q[1]).abs();
         let mut direct = Sum::default();
         for i in 0..1000 {
             for j in i + 1..1000 {
@@ -150,8 +160,8 @@ mod tests {
         }
         let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
         let many = rayon::ThreadPoolBuilder::new().num_threads(3).build().unwrap();
-        let a = one.install(|| upper_triangle(&xs, &ys, kernel, &Quiet)).unwrap();
-        let b = many.install(|| upper_triangle(&xs, &ys, kernel, &Quiet)).unwrap();
+        let a = one.install(|| upper_triangle([&xs, &ys], kernel, &Quiet)).unwrap();
+        let b = many.install(|| upper_triangle([&xs, &ys], kernel, &Quiet)).unwrap();
         assert_eq!(a.to_bits(), b.to_bits());
         assert!((a - direct.value()).abs() <= 1e-15 * a);
     }

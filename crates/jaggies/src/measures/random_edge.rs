@@ -75,8 +75,8 @@ fn mean_distance_gradient(x: f64, y: f64) -> [f64; 2] {
     ]
 }
 
-fn distance_kernel(xi: f64x4, yi: f64x4, xj: f64x4, yj: f64x4) -> f64x4 {
-    let (dx, dy) = (xi - xj, yi - yj);
+fn distance_kernel(p: &[f64x4; 2], q: &[f64x4; 2]) -> f64x4 {
+    let (dx, dy) = (p[0] - q[0], p[1] - q[1]);
     (dx * dx + dy * dy).sqrt()
 }
 
@@ -87,7 +87,7 @@ pub(crate) fn squared(xs: &[f64], ys: &[f64], progress: &dyn Progress) -> Result
     for (&x, &y) in xs.iter().zip(ys) {
         single.add(mean_distance_to_square(x, y));
     }
-    let pairs = pairs::upper_triangle(xs, ys, distance_kernel, progress)?;
+    let pairs = pairs::upper_triangle([xs, ys], distance_kernel, progress)?;
     // ¼·[(2/n)Σg − (2/n²)Σ_{i<j}|p_i − p_j| − E], the three terms added compensated.
     let mut total = Sum::default();
     total.add(2.0 * single.value() / n);
