@@ -80,6 +80,8 @@ fn bad_measures_and_spectra_are_usage_errors() {
         (vec!["spectrum", "--kind", "squares", "-n", "4", "--out", png], "squares"),
         (vec!["spectrum", "--realisations", "3", "--json", "-"], "--realisations: a file is one realisation"),
         (vec!["spectrum", "--out", "s.gif", "-"], "must end in .png or .svg"),
+        (vec!["study", "--sizes", "0", "--out", dir.to_str().unwrap()], "must be positive"),
+        (vec!["study", "--edges", "0", "--out", dir.to_str().unwrap()], "must be positive"),
     ];
     for (args, message) in cases {
         let o = jaggies(&args, GRID_4);
