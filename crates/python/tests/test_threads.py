@@ -2,6 +2,7 @@
 and leak nothing."""
 
 import _thread
+import signal
 import threading
 import time
 
@@ -80,6 +81,16 @@ def _interrupt_after(seconds):
     return timer
 
 
+@pytest.fixture
+def ctrl_c_raises_keyboard_interrupt():
+    """Python's own SIGINT handler, whatever the test was started from: a shell starts background
+    jobs with SIGINT ignored, and then Python installs no handler and Ctrl-C (or
+    `_thread.interrupt_main`) does nothing at all."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 @pytest.mark.parametrize(
     "call",
     [
@@ -87,14 +98,14 @@ def _interrupt_after(seconds):
         lambda: jaggies.halfplane(jaggies.sample("random", 40000, seed=1), workers=2),
         lambda: jaggies.halfplane(jaggies.sample("random", 4000, seed=1), algorithm="arrangement"),
         lambda: jaggies.halfplane(jaggies.sample("random", 3000, seed=1), algorithm="brute"),
-        lambda: jaggies.search("jittered", 256, 10**7, workers=1),
-        lambda: jaggies.optimize(256, kind="random", evaluations=10**7),
+        lambda: jaggies.search("jittered", 256, 10**5, workers=1),
+        lambda: jaggies.optimize(256, kind="random", evaluations=10**5),
         lambda: jaggies.Evaluator()(jaggies.sample("random", 40000, seed=1)),
     ],
     ids=["angular", "angular-2-workers", "arrangement", "brute", "search", "optimize", "evaluator"],
 )
-def test_ctrl_c_stops_a_long_call(call):
-    # Each call would take from tens of seconds to hours; Ctrl-C stops it within a fraction of one.
+def test_ctrl_c_stops_a_long_call(call, ctrl_c_raises_keyboard_interrupt):
+    # Each call would take from ten seconds to minutes; Ctrl-C stops it within a fraction of one.
     timer = _interrupt_after(0.3)
     start = time.perf_counter()
     try:
