@@ -92,3 +92,9 @@ def test_best_of_and_optimized_engines():
     assert jaggies.discrepancy(points) < jaggies.discrepancy(start)
     with pytest.raises(NotImplementedError):
         optimized.fast_forward(1)
+    # On another measure: the engine's sets are the library's for that measure.
+    star = qmc.Optimized("random", evaluations=300, seed=4, measure="star")
+    points = star.random(9)
+    expected, result = jaggies.optimize(start=start, evaluations=300, seed=seed, measure="star")
+    assert np.array_equal(points, expected) and result.measure == "star"
+    assert jaggies.discrepancy(points, method="star") < jaggies.discrepancy(start, method="star")

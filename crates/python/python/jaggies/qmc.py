@@ -170,7 +170,8 @@ Poisson = _kind_engine("poisson", "Poisson")
 
 
 class BestOf(Pattern):
-    """Each draw is the best of ``candidates`` sets of ``kind``, by exact discrepancy.
+    """Each draw is the best of ``candidates`` sets of ``kind``, by exact discrepancy (or another
+    ``measure``).
 
     >>> engine = BestOf("jittered", candidates=64, seed=5)
     >>> points = engine.random(16)
@@ -178,30 +179,50 @@ class BestOf(Pattern):
     True
     """
 
-    def __init__(self, kind: str = "jittered", candidates: int = 256, d: int = 2, *, seed: Any = None, rng: Any = None, workers: Optional[int] = -1) -> None:
+    def __init__(
+        self,
+        kind: str = "jittered",
+        candidates: int = 256,
+        d: int = 2,
+        *,
+        seed: Any = None,
+        rng: Any = None,
+        workers: Optional[int] = -1,
+        measure: str = "halfplane",
+    ) -> None:
         super().__init__(kind, d, seed=seed, rng=rng)
-        self.candidates, self.workers = candidates, workers
+        self.candidates, self.workers, self.measure = candidates, workers, measure
 
     @property
     def is_sequence(self) -> bool:
         return False
 
     def _make(self, n: int, seed: int) -> np.ndarray:
-        return _jaggies.search(self.kind, n, self.candidates, seed, self.workers, None)[0]
+        return _jaggies.search(self.kind, n, self.candidates, seed, self.workers, None, self.measure)[0]
 
 
 class Optimized(Pattern):
-    """Each draw starts from a set of ``kind`` and is optimised with ``evaluations`` exact
-    evaluations of its discrepancy (``jaggies.optimize``).
+    """Each draw starts from a set of ``kind`` and is optimised with ``evaluations`` evaluations
+    of a ``measure`` (the exact half-plane discrepancy by default; ``jaggies.optimize``).
 
     >>> engine = Optimized("jittered", evaluations=300, seed=2)
     >>> engine.random(9).shape
     (9, 2)
     """
 
-    def __init__(self, kind: str = "jittered", evaluations: int = 2000, d: int = 2, *, seed: Any = None, rng: Any = None, workers: Optional[int] = -1) -> None:
+    def __init__(
+        self,
+        kind: str = "jittered",
+        evaluations: int = 2000,
+        d: int = 2,
+        *,
+        seed: Any = None,
+        rng: Any = None,
+        workers: Optional[int] = -1,
+        measure: str = "halfplane",
+    ) -> None:
         super().__init__(kind, d, seed=seed, rng=rng)
-        self.evaluations, self.workers = evaluations, workers
+        self.evaluations, self.workers, self.measure = evaluations, workers, measure
 
     @property
     def is_sequence(self) -> bool:
@@ -209,4 +230,4 @@ class Optimized(Pattern):
 
     def _make(self, n: int, seed: int) -> np.ndarray:
         start = _jaggies.sample(self.kind, n, seed)
-        return _jaggies.optimize(start, self.evaluations, seed, self.workers, None)[0]
+        return _jaggies.optimize(start, self.evaluations, seed, self.workers, None, self.measure)[0]
