@@ -26,6 +26,8 @@ struct Cli {
 enum Command {
     /// The exact half-plane discrepancy of a sample set, with its witness (or another measure).
     Discrepancy(commands::discrepancy::Args),
+    /// The exact discrepancy from partial sweeps (`discrepancy --centres a..b --partial P`).
+    Merge(commands::merge::Args),
     /// The dual line arrangement of a sample set: counts, levels, and a picture.
     Arrangement(commands::arrangement::Args),
     /// Print a sample pattern.
@@ -57,6 +59,7 @@ fn run(cli: Cli) -> error::Result<()> {
 fn dispatch(command: Command) -> error::Result<()> {
     match command {
         Command::Discrepancy(args) => commands::discrepancy::run(&args),
+        Command::Merge(args) => commands::merge::run(&args),
         Command::Arrangement(args) => commands::arrangement::run(&args),
         Command::Sample(args) => commands::sample::run(&args),
         Command::Search(args) => commands::search::run_search(&args),

@@ -157,3 +157,46 @@ fn optimize_on_the_star_discrepancy_improves_and_writes_both_values() {
     let again = jaggies(&["discrepancy", "--measure", "star", out.to_str().unwrap()], "");
     assert_eq!(text(&again.stdout).trim().parse::<f64>().unwrap(), v["discrepancy"].as_f64().unwrap());
 }
+
+#[test]
+fn partial_sweeps_merge_to_the_single_run_bit_for_bit() {
+    let dir = temp_dir();
+    let set = dir.join("random-400.txt");
+    let o = jaggies(&["sample", "random", "-n", "400", "--seed", "9", "--out", set.to_str().unwrap()], "");
+    assert!(o.status.success());
+    let set = set.to_str().unwrap();
+    let whole = jaggies(&["discrepancy", "--json", set], "");
+    let mut parts = Vec::new();
+    for (k, range) in ["0..150", "150..151", "151.."].iter().enumerate() {
+        let out = dir.join(format!("part-{k}.json"));
+        let o = jaggies(&["discrepancy", "--centres", range, "--partial", out.to_str().unwrap(), set], "");
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        parts.push(out.to_str().unwrap().to_string());
+    }
+    let mut args = vec!["merge", "--json", set];
+    args.extend(parts.iter().rev().map(String::as_str));
+    let merged = jaggies(&args, "");
+    assert!(merged.status.success(), "{}", text(&merged.stderr));
+    let (a, b): (serde_json::Value, serde_json::Value) =
+        (serde_json::from_slice(&merged.stdout).unwrap(), serde_json::from_slice(&whole.stdout).unwrap());
+    for key in ["n", "discrepancy", "exact", "witness"] {
+        assert_eq!(a[key], b[key], "{key}");
+    }
+    // A missing range, a range outside the set, another measure, a file that is not a partial.
+    let missing = jaggies(&["merge", set, &parts[0]], "");
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(
+        text(&missing.stderr).contains("the partials: centres 150..400 are in no partial"),
+        "{}",
+        text(&missing.stderr)
+    );
+    let out = dir.join("bad.json");
+    let outside = jaggies(&["discrepancy", "--centres", "0..999", "--partial", out.to_str().unwrap(), set], "");
+    assert!(outside.status.code() == Some(2) && text(&outside.stderr).contains("not within 0..400"));
+    let star =
+        jaggies(&["discrepancy", "--measure", "star", "--centres", "0..", "--partial", out.to_str().unwrap(), set], "");
+    assert_eq!(star.status.code(), Some(2));
+    assert!(!out.exists(), "no partial file on an error");
+    let not_json = jaggies(&["merge", set, set], "");
+    assert!(not_json.status.code() == Some(2) && text(&not_json.stderr).contains("not a partial"));
+}

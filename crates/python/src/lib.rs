@@ -890,6 +890,53 @@ fn spectrum(
     Ok(PySpectrum { spectrum })
 }
 
+/// The number of centres (distinct points) of `sample`: the range `partial` splits.
+#[pyfunction]
+fn centres(sample: &Bound<'_, PyAny>) -> PyResult<usize> {
+    Ok(jaggies::discrepancy::partial::centres(&sample_set("sample", sample)?))
+}
+
+/// The partial sweep of centres `start..end`, as the JSON `jaggies discrepancy --partial` writes.
+#[pyfunction]
+fn partial(
+    py: Python<'_>,
+    sample: &Bound<'_, PyAny>,
+    start: usize,
+    end: usize,
+    workers: Option<i64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<String> {
+    let set = sample_set("sample", sample)?;
+    let threads = threads(workers)?;
+    let p = run(py, true, progress, |p| {
+        jaggies::parallel::with_threads(threads, || jaggies::discrepancy::partial::partial(&set, start..end, p))?
+    })?;
+    Ok(serde_json::to_string(&p).expect("a partial serialises"))
+}
+
+/// The discrepancy from partials (JSON texts) covering every centre once; `seconds`, when given,
+/// is the whole computation's time (the partials' included).
+#[pyfunction]
+#[pyo3(signature = (sample, partials, seconds=None))]
+fn merge(sample: &Bound<'_, PyAny>, partials: Vec<String>, seconds: Option<f64>) -> PyResult<PyResult_> {
+    let start = Instant::now();
+    let set = sample_set("sample", sample)?;
+    let parsed = partials
+        .iter()
+        .enumerate()
+        .map(|(k, text)| {
+            serde_json::from_str::<jaggies::discrepancy::partial::Partial>(text)
+                .map_err(|e| PyValueError::new_err(format!("partials[{k}]: not a partial: {e}")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let d = jaggies::discrepancy::partial::merge(&set, &parsed).map_err(python_error)?;
+    let mut result = PyResult_::of(Measured::HalfPlane(d), Some("angular"), start);
+    if let Some(seconds) = seconds {
+        result.seconds = seconds;
+    }
+    Ok(result)
+}
+
 /// Panics inside the library boundary, to test that a panic becomes `InternalError`.
 #[pyfunction]
 fn _panic_for_tests(py: Python<'_>, watched: bool) -> PyResult<()> {
@@ -919,6 +966,9 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(candidate_seed_py, m)?,
         wrap_pyfunction!(search, m)?,
         wrap_pyfunction!(spectrum, m)?,
+        wrap_pyfunction!(centres, m)?,
+        wrap_pyfunction!(partial, m)?,
+        wrap_pyfunction!(merge, m)?,
         wrap_pyfunction!(optimize, m)?,
         wrap_pyfunction!(_panic_for_tests, m)?,
     ] {

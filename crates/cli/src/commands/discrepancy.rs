@@ -1,8 +1,9 @@
 //! `jaggies discrepancy`: the exact half-plane discrepancy of a sample set, or another measure.
 
+use crate::error::{input, Result};
 use crate::input::read_sample_set;
 use crate::output::{parse_bytes, print_json, println};
-use crate::{error::Result, progress};
+use crate::progress;
 use clap::builder::TypedValueParser as _;
 use jaggies::measures::{measure, Measure, Measured};
 use jaggies::{Algorithm, Options};
@@ -24,6 +25,13 @@ pub struct Args {
     /// Print a JSON object with the value, the exact rational, the witness half-plane and the time.
     #[arg(long)]
     pub json: bool,
+    /// Sweep only these centres (distinct points, in lexicographic order): `a..b`, or `a..` to the
+    /// end. Needs --partial; `jaggies merge` combines the partials.
+    #[arg(long, value_name = "A..B", requires = "partial")]
+    pub centres: Option<String>,
+    /// Write the partial result of --centres (JSON) to this file, for `jaggies merge`.
+    #[arg(long, value_name = "FILE", requires = "centres")]
+    pub partial: Option<PathBuf>,
     /// Memory the arrangement algorithm may use (bytes, or with K, M, G, T); it refuses sets that
     /// need more, or more than the machine has free.
     #[arg(long, value_parser = parse_bytes, default_value = "4G", value_name = "BYTES")]
@@ -63,7 +71,35 @@ pub fn human_seconds(s: f64) -> String {
     }
 }
 
+/// `a..b` or `a..` as a range of centres (`end` for the latter).
+fn parse_centres(text: &str, end: usize) -> Result<std::ops::Range<usize>> {
+    let bad =
+        || input(format!("--centres: '{text}' is not a range such as 0..100 or 100.. (the set has {end} centres)"));
+    let (a, b) = text.split_once("..").ok_or_else(bad)?;
+    let a: usize = a.trim().parse().map_err(|_| bad())?;
+    let b: usize = if b.trim().is_empty() { end } else { b.trim().parse().map_err(|_| bad())? };
+    Ok(a..b)
+}
+
+fn run_partial(args: &Args, centres: &str, out: &std::path::Path) -> Result<()> {
+    if args.measure != Measure::HalfPlane || args.algorithm.is_some_and(|a| a != Algorithm::Angular) {
+        return Err(input(
+            "--centres splits the angular sweep of the half-plane discrepancy: no --measure or --algorithm",
+        ));
+    }
+    let file = crate::output::OutputFile::prepare(out)?;
+    let set = read_sample_set(args.file.as_deref())?;
+    let range = parse_centres(centres, jaggies::discrepancy::partial::centres(&set))?;
+    let bar = progress::bar(set.len() as u64, &format!("centres {}..{}", range.start, range.end));
+    let partial = jaggies::discrepancy::partial::partial(&set, range, &bar)?;
+    bar.finish_and_clear();
+    file.write(serde_json::to_string(&partial).expect("a partial serialises").as_bytes())
+}
+
 pub fn run(args: &Args) -> Result<()> {
+    if let (Some(centres), Some(out)) = (&args.centres, &args.partial) {
+        return run_partial(args, centres, out);
+    }
     if args.algorithm.is_some() && args.measure != Measure::HalfPlane {
         return Err(crate::error::input(format!(
             "--algorithm chooses how the half-plane discrepancy is computed: it does not apply to --measure {}",

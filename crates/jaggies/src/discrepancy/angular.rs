@@ -422,7 +422,7 @@ impl CornerEvents {
 /// Evaluates every candidate line through the `i`-th distinct point that this point is responsible
 /// for: group lines where it is lexicographically smallest, and its single-point candidates.
 /// `regular` is [`coordinates_are_regular`] of the set: when false, the chord formula is not used.
-fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scratch: &mut Scratch, best: &mut Best) {
+pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scratch: &mut Scratch, best: &mut Best) {
     let centre = d.points[i];
     let centre_weight = d.weights[i];
     let m = d.len();

@@ -37,6 +37,7 @@
 pub mod angular;
 pub mod arrangement;
 pub mod brute;
+pub mod partial;
 pub(crate) mod small;
 
 use crate::construct::area_left_of;
@@ -289,13 +290,13 @@ pub(crate) const CONTENDER_MARGIN: f64 = 2.5 * VALUE_ERROR;
 /// A line that may attain the exact maximum: its two exact points, its counts and its float value.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Contender {
-    a: Point,
-    b: Point,
-    kinds: [Through; 2],
-    left: u32,
-    on: u32,
+    pub(crate) a: Point,
+    pub(crate) b: Point,
+    pub(crate) kinds: [Through; 2],
+    pub(crate) left: u32,
+    pub(crate) on: u32,
     /// The larger of the line's two float values.
-    value: f64,
+    pub(crate) value: f64,
 }
 
 impl Contender {
@@ -423,6 +424,28 @@ impl<'a> Best<'a> {
     pub(crate) fn cannot_improve(&self, left: u32, on: u32, area_low: f64, area_high: f64) -> bool {
         self.fractions[(left + on) as usize] - area_low < self.threshold
             && area_high - self.fractions[left as usize] < self.threshold
+    }
+
+    /// The contenders and the largest float value: what a partial evaluation hands on.
+    pub(crate) fn into_parts(mut self) -> (f64, u64, Vec<Contender>) {
+        self.compact();
+        (self.value, self.non_finite, self.contenders)
+    }
+
+    /// A best rebuilt from parts (see [`Best::into_parts`]).
+    pub(crate) fn from_parts(
+        fractions: &'a [f64],
+        value: f64,
+        non_finite: u64,
+        contenders: Vec<Contender>,
+    ) -> Best<'a> {
+        let mut best = Best::new(fractions);
+        best.value = value;
+        best.threshold = value - CONTENDER_MARGIN;
+        best.non_finite = non_finite;
+        best.contenders = contenders;
+        best.compact();
+        best
     }
 
     /// Both sets of offers together.

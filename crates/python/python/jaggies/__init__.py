@@ -20,6 +20,7 @@ engines for every pattern; :func:`plot` draws a pattern with its worst half-plan
 
 from __future__ import annotations
 
+import json
 import numbers
 import sys
 from typing import Any, Callable, Optional, Tuple, Union
@@ -42,6 +43,9 @@ __all__ = [
     "gradient",
     "halfplane",
     "measure",
+    "merge",
+    "partial",
+    "centres",
     "kinds",
     "measures",
     "optimize",
@@ -436,6 +440,32 @@ def spectrum(
         )
     finally:
         close()
+
+
+def partial(sample: Any, start: int, end: int, *, workers: Optional[int] = -1) -> dict:
+    """The angular sweep of centres ``start..end`` only (the distinct points in lexicographic
+    order; :func:`centres` counts them): a dict, the JSON of ``jaggies discrepancy --centres
+    start..end --partial``. :func:`merge` combines partials into the exact result.
+
+    >>> points = jaggies.sample("random", 100, seed=1)
+    >>> parts = [jaggies.partial(points, 0, 40), jaggies.partial(points, 40, jaggies.centres(points))]
+    >>> jaggies.merge(points, parts).value == jaggies.discrepancy(points)
+    True
+    """
+    return json.loads(_jaggies.partial(sample, _count("start", start), _count("end", end), _workers(workers), None))
+
+
+def centres(sample: Any) -> int:
+    """The number of centres of ``sample`` (its distinct points), the range :func:`partial` splits."""
+    return _jaggies.centres(sample)
+
+
+def merge(sample: Any, partials: Any) -> Result:
+    """The exact half-plane discrepancy from partials covering every centre once, in any order:
+    the same result, bit for bit, as :func:`halfplane`. Partials of another set, overlapping or
+    missing ranges are refused (``ValueError``)."""
+    texts = [p if isinstance(p, str) else json.dumps(p) for p in partials]
+    return _jaggies.merge(sample, texts)
 
 
 def plot(sample: Any, ax: Any = None, *, witness: bool = True, strata: bool = False) -> Any:

@@ -1,0 +1,127 @@
+"""The exact half-plane discrepancy on a Dask cluster (``dask.distributed``).
+
+The angular sweep splits by centres (the distinct points): each task sweeps a range of centres
+and returns a *partial* (the lines that may attain the maximum), and the merge finishes as one
+run would, so the value and the witness are the same bit for bit however the work was split
+(``jaggies::discrepancy::partial``).
+
+>>> from jaggies import distributed          # doctest: +SKIP
+>>> distributed.discrepancy(points, tasks=8) # a LocalCluster on this machine  # doctest: +SKIP
+
+Without a ``client`` a ``LocalCluster`` is started on this machine and closed afterwards. From
+a shell, ``python -m jaggies.distributed FILE --scheduler tcp://host:8786 --tasks 64`` runs the
+same against a running scheduler.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import sys
+import time
+from typing import Any, Iterator, List, Optional, Tuple
+
+import numpy as np
+
+from . import Result, _jaggies
+
+try:
+    from dask.distributed import Client, LocalCluster, as_completed
+except ImportError as e:  # dask is an optional dependency
+    raise ImportError("jaggies.distributed needs dask.distributed: pip install 'dask[distributed]'") from e
+
+__all__ = ["centre_ranges", "discrepancy", "partial_task"]
+
+
+def centre_ranges(centres: int, tasks: int) -> List[Tuple[int, int]]:
+    """``tasks`` contiguous ranges covering ``0..centres`` (some empty when tasks > centres)."""
+    if tasks < 1:
+        raise ValueError(f"tasks: at least one task, got {tasks}")
+    bounds = [k * centres // tasks for k in range(tasks + 1)]
+    return [(bounds[k], bounds[k + 1]) for k in range(tasks)]
+
+
+def partial_task(points: np.ndarray, start: int, end: int) -> str:
+    """One task: the partial sweep of centres ``start..end`` (JSON text), on the worker's threads."""
+    return _jaggies.partial(points, start, end, -1, None)
+
+
+@contextlib.contextmanager
+def _client(client: Optional[Client]) -> Iterator[Client]:
+    if client is not None:
+        yield client
+        return
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as cluster, Client(cluster) as local:
+        yield local
+
+
+def discrepancy(sample: Any, *, client: Optional[Client] = None, tasks: Optional[int] = None, progress: bool = False) -> Result:
+    """The exact half-plane discrepancy of ``sample``, one task per range of centres.
+
+    The points are checked here, before anything is submitted (a bad sample raises ``ValueError``
+    at once), and scattered to the workers once. ``tasks`` defaults to four per worker. The result
+    equals ``jaggies.halfplane(sample)`` bit for bit, value and witness. Interrupting (Ctrl-C)
+    cancels the tasks.
+    """
+    started = time.perf_counter()
+    points = np.ascontiguousarray(sample, dtype=np.float64)
+    centres = _jaggies.centres(points)  # checks the sample, with the library's message
+    with _client(client) as c:
+        if tasks is None:
+            tasks = 4 * max(1, len(c.scheduler_info().get("workers", {})))
+        ranges = centre_ranges(centres, tasks)
+        # A fresh key each call (hash=False): with the default, a set scattered again while the last
+        # call's copy is being released is lost under the new tasks.
+        remote = c.scatter(points, broadcast=True, hash=False)
+        futures = [c.submit(partial_task, remote, a, b, pure=False) for a, b in ranges]
+        bar = None
+        if progress:
+            try:
+                from tqdm.auto import tqdm
+
+                bar = tqdm(total=len(futures), desc="partial sweeps")
+            except ImportError:
+                bar = None
+        try:
+            partials = []
+            for future in as_completed(futures):
+                partials.append(future.result())
+                if bar is not None:
+                    bar.update(1)
+        except BaseException:
+            c.cancel(futures)
+            raise
+        finally:
+            if bar is not None:
+                bar.close()
+    return _jaggies.merge(points, partials, time.perf_counter() - started)
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m jaggies.distributed", description=__doc__.split("\n\n")[0])
+    parser.add_argument("file", help="a sample set: one point `x y` per line")
+    parser.add_argument("--scheduler", help="the scheduler's address (default: a LocalCluster here)")
+    parser.add_argument("--tasks", type=int, default=None, help="tasks (ranges of centres)")
+    parser.add_argument("--json", action="store_true", help="print the JSON object `jaggies discrepancy --json` prints")
+    args = parser.parse_args(argv)
+    try:
+        points = np.loadtxt(args.file, comments="#", ndmin=2)
+    except (OSError, ValueError) as e:
+        print(f"jaggies.distributed: {args.file}: {e}", file=sys.stderr)
+        return 2
+    try:
+        if args.scheduler:
+            with Client(args.scheduler) as client:
+                result = discrepancy(points, client=client, tasks=args.tasks)
+        else:
+            result = discrepancy(points, tasks=args.tasks)
+    except ValueError as e:
+        print(f"jaggies.distributed: {e}", file=sys.stderr)
+        return 2
+    print(json.dumps(result.to_dict(), indent=2) if args.json else repr(result.value))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,105 @@
+"""Partial sweeps and their merge, and the Dask front end on a LocalCluster of two worker
+processes: the same result as one local run, bit for bit, for several task counts, after a worker
+is killed mid-job, and bad input refused before anything is submitted."""
+
+import os
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import jaggies
+from support import run_cli, without_time
+
+distributed = pytest.importorskip("dask.distributed")
+
+
+@pytest.mark.parametrize("kind, n", [("random", 500), ("grid", 256), ("hammersley", 64), ("jittered", 3)])
+def test_partials_merge_to_the_single_run(kind, n):
+    points = jaggies.sample(kind, n, seed=5)
+    whole = without_time(jaggies.halfplane(points).to_dict())
+    m = jaggies.centres(points)
+    for parts in (1, 2, 5, m):
+        bounds = [k * m // parts for k in range(parts + 1)]
+        partials = [jaggies.partial(points, a, b) for a, b in zip(bounds, bounds[1:])]
+        assert without_time(jaggies.merge(points, partials[::-1]).to_dict()) == whole
+
+
+def test_partials_equal_the_command_line_and_bad_ones_are_refused(cli, tmp_path):
+    points = jaggies.sample("random", 200, seed=3)
+    path = tmp_path / "set.txt"
+    path.write_text("".join(f"{float(x)!r} {float(y)!r}\n" for x, y in points))
+    out = tmp_path / "p.json"
+    code, _, err = run_cli(cli, "discrepancy", "--centres", "0..80", "--partial", str(out), str(path))
+    assert code == 0, err
+    ours = jaggies.partial(points, 0, 80)
+    import json
+
+    assert json.loads(out.read_text()) == ours
+    rest = jaggies.partial(points, 80, jaggies.centres(points))
+    with pytest.raises(ValueError, match="are in no partial"):
+        jaggies.merge(points, [ours])
+    with pytest.raises(ValueError, match="of another set"):
+        jaggies.merge(jaggies.sample("random", 200, seed=4), [ours, rest])
+    with pytest.raises(ValueError, match="not a partial"):
+        jaggies.merge(points, ["{"])
+    with pytest.raises(ValueError, match="not within 0..200"):
+        jaggies.partial(points, 0, 500)
+
+
+@pytest.fixture(scope="module")
+def client():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as c:
+            yield c
+
+
+def test_a_cluster_gives_the_local_result_bit_for_bit(client):
+    from jaggies import distributed as jd
+
+    points = jaggies.sample("random", 1500, seed=11)
+    local = without_time(jaggies.halfplane(points).to_dict())
+    for tasks in (1, 3, 8, 2000):
+        assert without_time(jd.discrepancy(points, client=client, tasks=tasks).to_dict()) == local, tasks
+
+
+def test_a_killed_worker_does_not_change_the_result(client):
+    from jaggies import distributed as jd
+
+    points = jaggies.sample("random", 12000, seed=12)
+    local = jaggies.halfplane(points).to_dict()
+    workers = list(client.scheduler_info()["workers"])
+
+    killed = []
+
+    def kill_one():
+        time.sleep(0.5)
+        # The worker process exits at once (the call itself then fails: its worker is gone); its
+        # nanny restarts it and the scheduler reruns the tasks it held.
+        try:
+            client.run(os._exit, 1, workers=[workers[0]])
+        except Exception:
+            pass
+        killed.append(True)
+
+    killer = threading.Thread(target=kill_one)
+    killer.start()
+    result = jd.discrepancy(points, client=client, tasks=16)
+    killer.join()
+    assert killed and result.seconds > 0.5, f"the job ({result.seconds:.2f} s) outlasted the kill at 0.5 s"
+    assert without_time(result.to_dict()) == without_time(local)
+    # The killed worker came back as a new process, at a new address.
+    client.wait_for_workers(2, timeout=60)
+    assert workers[0] not in client.scheduler_info()["workers"]
+
+
+def test_bad_input_is_refused_before_anything_is_submitted(client):
+    from jaggies import distributed as jd
+
+    before = len(client.who_has())
+    with pytest.raises(ValueError, match="sample: point 2: y = 3 is outside the pixel"):
+        jd.discrepancy([[0.5, 0.5], [0.5, 3.0]], client=client)
+    with pytest.raises(ValueError, match="tasks: at least one task"):
+        jd.discrepancy([[0.5, 0.5]], client=client, tasks=0)
+    assert len(client.who_has()) == before
