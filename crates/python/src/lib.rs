@@ -890,6 +890,18 @@ fn spectrum(
     Ok(PySpectrum { spectrum })
 }
 
+/// A sample set in the command line's text format (`x y` per line, comments, a header), as an
+/// `(n, 2)` array; `ValueError` naming `name` and the line otherwise.
+#[pyfunction]
+fn read_text<'py>(py: Python<'py>, text: &str, name: &str) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    // Where, as the command line says it: `file:line: message`.
+    let set: SampleSet = text.parse().map_err(|e: jaggies::text::ParseError| match e.line {
+        Some(line) => PyValueError::new_err(format!("{name}:{line}: {}", e.message)),
+        None => PyValueError::new_err(format!("{name}: {}", e.message)),
+    })?;
+    Ok(points_array(py, set.points()))
+}
+
 /// The number of centres (distinct points) of `sample`: the range `partial` splits.
 #[pyfunction]
 fn centres(sample: &Bound<'_, PyAny>) -> PyResult<usize> {
@@ -967,6 +979,7 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(search, m)?,
         wrap_pyfunction!(spectrum, m)?,
         wrap_pyfunction!(centres, m)?,
+        wrap_pyfunction!(read_text, m)?,
         wrap_pyfunction!(partial, m)?,
         wrap_pyfunction!(merge, m)?,
         wrap_pyfunction!(optimize, m)?,

@@ -103,3 +103,51 @@ def test_bad_input_is_refused_before_anything_is_submitted(client):
     with pytest.raises(ValueError, match="tasks: at least one task"):
         jd.discrepancy([[0.5, 0.5]], client=client, tasks=0)
     assert len(client.who_has()) == before
+
+
+def test_ctrl_c_cancels_the_tasks(client):
+    import _thread
+    import signal
+
+    from jaggies import distributed as jd
+
+    points = jaggies.sample("random", 40000, seed=13)  # minutes of work on two single-threaded workers
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    timer = threading.Timer(1.0, _thread.interrupt_main)
+    timer.start()
+    start = time.perf_counter()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            jd.discrepancy(points, client=client, tasks=8)
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
+    assert time.perf_counter() - start < 10.0
+    # The tasks were cancelled: the scheduler forgets them (a task already running finishes its
+    # range, at most 1/tasks of the work, and its result is dropped), and the cluster answers the
+    # next job.
+    deadline = time.time() + 30
+    while client.processing() and any(client.processing().values()) and time.time() < deadline:
+        time.sleep(0.2)
+    assert not any(client.processing().values())
+    small = jaggies.sample("random", 300, seed=1)
+    assert jd.discrepancy(small, client=client).value == jaggies.discrepancy(small)
+
+
+def test_the_shell_entry_point_reads_the_text_format_and_reports_bad_files(cli, tmp_path):
+    import subprocess
+    import sys
+
+    good = tmp_path / "set.txt"
+    good.write_text("x y\n# a header and a comment, as the command line allows\n0.25 0.25\n0.75,0.75\n0.3\t0.6\n")
+    done = subprocess.run([sys.executable, "-m", "jaggies.distributed", str(good), "--tasks", "2"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    code, out, _ = run_cli(cli, "discrepancy", str(good))
+    assert float(done.stdout) == float(out)
+    bad = tmp_path / "bad.txt"
+    bad.write_text("0.5 0.5\n0.5 7\n")
+    done = subprocess.run([sys.executable, "-m", "jaggies.distributed", str(bad)], capture_output=True, text=True)
+    code, _, err = run_cli(cli, "discrepancy", str(bad))
+    assert done.returncode == 2 == code
+    # The same message, naming the file and the line.
+    assert done.stderr.strip().removeprefix("jaggies.distributed: ") == err.strip().removeprefix("jaggies: ")

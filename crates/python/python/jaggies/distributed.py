@@ -62,7 +62,8 @@ def discrepancy(sample: Any, *, client: Optional[Client] = None, tasks: Optional
     The points are checked here, before anything is submitted (a bad sample raises ``ValueError``
     at once), and scattered to the workers once. ``tasks`` defaults to four per worker. The result
     equals ``jaggies.halfplane(sample)`` bit for bit, value and witness. Interrupting (Ctrl-C)
-    cancels the tasks.
+    cancels the tasks (Dask cannot stop a task already running: it finishes its range, at most
+    ``1/tasks`` of the work, and its result is dropped).
     """
     started = time.perf_counter()
     points = np.ascontiguousarray(sample, dtype=np.float64)
@@ -106,9 +107,13 @@ def main(argv: Optional[List[str]] = None) -> int:
     parser.add_argument("--json", action="store_true", help="print the JSON object `jaggies discrepancy --json` prints")
     args = parser.parse_args(argv)
     try:
-        points = np.loadtxt(args.file, comments="#", ndmin=2)
-    except (OSError, ValueError) as e:
-        print(f"jaggies.distributed: {args.file}: {e}", file=sys.stderr)
+        with open(args.file, encoding="utf-8") as f:
+            points = _jaggies.read_text(f.read(), args.file)
+    except OSError as e:
+        print(f"jaggies.distributed: {args.file}: cannot read: {e.strerror}", file=sys.stderr)
+        return 2
+    except ValueError as e:
+        print(f"jaggies.distributed: {e}", file=sys.stderr)
         return 2
     try:
         if args.scheduler:
