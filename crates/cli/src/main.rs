@@ -44,6 +44,8 @@ enum Command {
     Spectrum(commands::spectrum::Args),
     /// Which measure predicts the pixel errors on edges: a table, correlations and scatter plots.
     Study(commands::study::Args),
+    /// The exact discrepancy of several generators at n = 2^k: c = D·n^(3/4) and the time.
+    Scaling(commands::scaling::Args),
     /// Render a scene with any sample pattern.
     Render(commands::render::Args),
     /// The main job: scenes rendered with every kind of pattern, images, errors and a report.
@@ -68,6 +70,7 @@ fn dispatch(command: Command) -> error::Result<()> {
         Command::Plot(args) => commands::plot::run(&args),
         Command::Spectrum(args) => commands::spectrum::run(&args),
         Command::Study(args) => commands::study::run(&args),
+        Command::Scaling(args) => commands::scaling::run(&args),
         Command::Render(args) => commands::render::run(&args),
         Command::Demo(args) => commands::demo::run(&args),
     }

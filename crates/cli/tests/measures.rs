@@ -82,6 +82,7 @@ fn bad_measures_and_spectra_are_usage_errors() {
         (vec!["spectrum", "--out", "s.gif", "-"], "must end in .png or .svg"),
         (vec!["study", "--sizes", "0", "--out", dir.to_str().unwrap()], "must be positive"),
         (vec!["study", "--edges", "0", "--out", dir.to_str().unwrap()], "must be positive"),
+        (vec!["scaling", "--exponents", "30", "--out", dir.to_str().unwrap()], "exponents from 0 to 24"),
     ];
     for (args, message) in cases {
         let o = jaggies(&args, GRID_4);

@@ -15,3 +15,4 @@ pub mod demo;
 pub mod figures;
 pub mod patterns;
 pub mod predict;
+pub mod scaling;

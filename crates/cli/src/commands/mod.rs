@@ -6,6 +6,7 @@ pub mod merge;
 pub mod plot;
 pub mod render;
 pub mod sample;
+pub mod scaling;
 pub mod search;
 pub mod spectrum;
 pub mod study;
