@@ -195,6 +195,14 @@ pub struct OutputDirectory {
     done: bool,
 }
 
+/// The files `names` in the directory `dir` (created if missing), each checked before any work
+/// and written atomically after it ([`OutputFile`]): the outputs of a study written into an
+/// existing directory such as `docs/`, beside other files.
+pub fn prepare_in(dir: &Path, names: &[String]) -> Result<Vec<OutputFile>> {
+    std::fs::create_dir_all(dir).map_err(|e| input(format!("{}: cannot create: {e}", dir.display())))?;
+    names.iter().map(|name| OutputFile::prepare(&dir.join(name))).collect()
+}
+
 impl OutputDirectory {
     pub fn prepare(path: &Path) -> Result<OutputDirectory> {
         let fail = |m: String| input(format!("{}: {m}", path.display()));

@@ -1,21 +1,10 @@
 //! The command line as a user meets it: exit codes, error messages that name the file and line,
 //! plain and JSON output.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn jaggies(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_jaggies"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the jaggies binary runs");
-    // The child may exit (a usage error) before it reads its input: a broken pipe here is fine.
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    child.wait_with_output().unwrap()
-}
+use common::jaggies;
+use std::process::Output;
 
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()

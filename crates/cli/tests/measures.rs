@@ -1,20 +1,9 @@
 //! The measures on the command line: `--measure` everywhere a measure is named, `spectrum`, and
 //! their bad input (exit code 2, a message that says what and where).
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn jaggies(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_jaggies"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the jaggies binary runs");
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    child.wait_with_output().unwrap()
-}
+use common::jaggies;
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8(bytes.to_vec()).unwrap()

@@ -460,14 +460,6 @@ impl PyResult_ {
             Measured::Smooth { .. } => None,
         }
     }
-
-    fn n_points(&self) -> u32 {
-        match &self.measured {
-            Measured::HalfPlane(d) => d.n,
-            Measured::Star(s) => s.n,
-            Measured::Smooth { n, .. } => *n,
-        }
-    }
 }
 
 #[pymethods]
@@ -497,7 +489,7 @@ impl PyResult_ {
     /// The number of points, with multiplicity.
     #[getter]
     fn n(&self) -> u32 {
-        self.n_points()
+        self.measured.n()
     }
 
     /// The half-plane algorithm that computed it (all give the same result); `None` for other
@@ -554,7 +546,7 @@ impl PyResult_ {
             "Result(measure='{}', value={:?}{exact}, n={}{algorithm}, seconds={:.6})",
             self.measured.measure(),
             self.measured.value(),
-            self.n_points(),
+            self.measured.n(),
             self.seconds
         )
     }

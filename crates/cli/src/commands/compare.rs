@@ -1,8 +1,8 @@
 //! `jaggies compare`: every pattern, best-of-K and optimised sets, by exact discrepancy, for a range
 //! of sizes (the studies crate's [`Comparison`]); Markdown, CSV and JSON tables and a log-log plot.
 
-use crate::error::{input, Result};
-use crate::output::{print, OutputFile};
+use crate::error::Result;
+use crate::output::print;
 use crate::progress;
 use jaggies_studies::compare::Comparison;
 use jaggies_studies::figures::painter::Format;
@@ -41,17 +41,14 @@ pub fn run(args: &Args) -> Result<()> {
         threads: None,
         measure: args.measure,
     };
-    std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
     // Every output is checked before the work, and written atomically after it.
     // The half-plane comparison is `patterns.*`; another measure's `patterns-<measure>.*`, beside it.
     let stem = match args.measure {
         jaggies::Measure::HalfPlane => "patterns".to_string(),
         m => format!("patterns-{m}"),
     };
-    let outputs: Vec<OutputFile> = ["png", "md", "csv", "json"]
-        .iter()
-        .map(|extension| OutputFile::prepare(&args.out.join(format!("{stem}.{extension}"))))
-        .collect::<Result<_>>()?;
+    let names: Vec<String> = ["png", "md", "csv", "json"].iter().map(|e| format!("{stem}.{e}")).collect();
+    let outputs = crate::output::prepare_in(&args.out, &names)?;
     let bar = progress::bar(comparison.units(), "comparing patterns");
     let table = comparison.run(&bar)?;
     bar.finish_and_clear();

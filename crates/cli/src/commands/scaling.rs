@@ -1,8 +1,8 @@
 //! `jaggies scaling`: the exact half-plane discrepancy of several generators at n = 2^k, the
 //! constant c = D·n^(3/4) and the time (the studies crate's `scaling`): scaling.md, .json, .png.
 
-use crate::error::{input, Result};
-use crate::output::{print, OutputFile};
+use crate::error::Result;
+use crate::output::print;
 use crate::progress;
 use jaggies_studies::figures::painter::Format;
 use jaggies_studies::scaling::{run as study, Scaling};
@@ -19,11 +19,8 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
-    let outputs: Vec<OutputFile> = ["scaling.png", "scaling.md", "scaling.json"]
-        .iter()
-        .map(|name| OutputFile::prepare(&args.out.join(name)))
-        .collect::<Result<_>>()?;
+    let outputs =
+        crate::output::prepare_in(&args.out, &["scaling.png", "scaling.md", "scaling.json"].map(String::from))?;
     let bar = progress::bar(Scaling::units(&args.exponents), "exact discrepancy at large n");
     let report = study(&args.exponents, &bar)?;
     bar.finish_and_clear();

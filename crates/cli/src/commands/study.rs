@@ -1,8 +1,8 @@
 //! `jaggies study`: which measure predicts the pixel errors on edges (the studies crate's
 //! `predict`): `measures.md`, `measures.json` and `measures.png`.
 
-use crate::error::{input, Result};
-use crate::output::{print, OutputFile};
+use crate::error::Result;
+use crate::output::print;
 use crate::progress;
 use jaggies_studies::figures::painter::Format;
 use jaggies_studies::predict::Study;
@@ -30,11 +30,8 @@ pub struct Args {
 pub fn run(args: &Args) -> Result<()> {
     let study =
         Study { sizes: args.sizes.clone(), seeds: args.seeds, edges: args.edges, candidates: args.candidates, seed: 0 };
-    std::fs::create_dir_all(&args.out).map_err(|e| input(format!("{}: cannot create: {e}", args.out.display())))?;
-    let outputs: Vec<OutputFile> = ["measures.png", "measures.md", "measures.json"]
-        .iter()
-        .map(|name| OutputFile::prepare(&args.out.join(name)))
-        .collect::<Result<_>>()?;
+    let outputs =
+        crate::output::prepare_in(&args.out, &["measures.png", "measures.md", "measures.json"].map(String::from))?;
     let started = std::time::Instant::now();
     let bar = progress::bar(study.units(), "measuring patterns on edges");
     let report = study.run(&bar)?;

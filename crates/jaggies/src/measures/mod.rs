@@ -35,7 +35,7 @@ pub mod star;
 
 use crate::discrepancy::{discrepancy_with, Discrepancy, Options};
 use crate::error::Error;
-use crate::progress::Progress;
+use crate::progress::{Cancelled, Progress};
 use crate::sample_set::SampleSet;
 pub use star::{StarDiscrepancy, StarWitness};
 
@@ -144,6 +144,15 @@ impl Measured {
         }
     }
 
+    /// The number of points, with multiplicity.
+    pub fn n(&self) -> u32 {
+        match self {
+            Measured::HalfPlane(d) => d.n,
+            Measured::Star(s) => s.n,
+            Measured::Smooth { n, .. } => *n,
+        }
+    }
+
     /// The measure.
     pub fn measure(&self) -> Measure {
         match self {
@@ -181,44 +190,36 @@ pub fn measure(
     if measure == Measure::HalfPlane {
         return Ok(Measured::HalfPlane(discrepancy_with(set, options, progress)?));
     }
-    let n = set.len() as u32;
-    crate::parallel::with_threads(options.threads, || -> Result<Measured, Error> {
-        Ok(match measure {
-            Measure::HalfPlane => unreachable!("handled above"),
-            Measure::Star => Measured::Star(star::star(set.points(), progress)?),
-            Measure::RandomEdge => {
-                let (xs, ys) = columns(set);
-                let value = random_edge::squared(&xs, &ys, progress)?.max(0.0).sqrt();
-                Measured::Smooth { measure, value, n }
-            }
-            _ => {
-                let (xs, ys) = columns(set);
-                let family = measure.family().expect("the rest are the L2 family");
-                Measured::Smooth { measure, value: l2::value(family, &xs, &ys, progress)?, n }
-            }
-        })
-    })?
+    Ok(crate::parallel::with_threads(options.threads, || of_points(set.points(), measure, progress))??)
 }
 
-/// `measure` (not `halfplane`) of points known to be a valid sample set, in this thread's pool,
-/// without progress: the inner loop of searches.
-pub(crate) fn of_valid_points(points: &[crate::predicates::Point], measure: Measure) -> Measured {
+/// `measure` of points known to be a valid sample set, in this thread's pool: every measure but
+/// the half-plane one (whose algorithms and options are [`discrepancy_with`]'s) goes through here.
+fn of_points(
+    points: &[crate::predicates::Point],
+    measure: Measure,
+    progress: &dyn Progress,
+) -> Result<Measured, Cancelled> {
     let n = points.len() as u32;
-    let quiet = &crate::progress::Quiet;
-    match measure {
+    let columns = || -> (Vec<f64>, Vec<f64>) { points.iter().map(|p| (p.x, p.y)).unzip() };
+    Ok(match measure {
         Measure::HalfPlane => Measured::HalfPlane(crate::discrepancy::Evaluator::new().evaluate_valid(points)),
-        Measure::Star => Measured::Star(star::star(points, quiet).expect("Quiet never cancels")),
+        Measure::Star => Measured::Star(star::star(points, progress)?),
         Measure::RandomEdge => {
-            let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p.x, p.y)).unzip();
-            let value = random_edge::squared(&xs, &ys, quiet).expect("Quiet never cancels").max(0.0).sqrt();
-            Measured::Smooth { measure, value, n }
+            let (xs, ys) = columns();
+            Measured::Smooth { measure, value: random_edge::squared(&xs, &ys, progress)?.max(0.0).sqrt(), n }
         }
         m => {
-            let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().map(|p| (p.x, p.y)).unzip();
+            let (xs, ys) = columns();
             let family = m.family().expect("the rest are the L2 family");
-            Measured::Smooth { measure, value: l2::value(family, &xs, &ys, quiet).expect("Quiet never cancels"), n }
+            Measured::Smooth { measure, value: l2::value(family, &xs, &ys, progress)?, n }
         }
-    }
+    })
+}
+
+/// [`of_points`] without progress: the inner loop of searches.
+pub(crate) fn of_valid_points(points: &[crate::predicates::Point], measure: Measure) -> Measured {
+    of_points(points, measure, &crate::progress::Quiet).expect("Quiet never cancels")
 }
 
 /// A smooth measure's value and gradient from coordinate columns (the optimiser's layout). The

@@ -169,7 +169,19 @@ R2 = _kind_engine("r2", "R2")
 Poisson = _kind_engine("poisson", "Poisson")
 
 
-class BestOf(Pattern):
+class _Searched(Pattern):
+    """An engine whose draws are made by a search or an optimiser on a ``measure``: always sets."""
+
+    def __init__(self, kind: str, d: int, seed: Any, rng: Any, workers: Optional[int], measure: str) -> None:
+        super().__init__(kind, d, seed=seed, rng=rng)
+        self.workers, self.measure = workers, measure
+
+    @property
+    def is_sequence(self) -> bool:
+        return False
+
+
+class BestOf(_Searched):
     """Each draw is the best of ``candidates`` sets of ``kind``, by exact discrepancy (or another
     ``measure``).
 
@@ -190,18 +202,14 @@ class BestOf(Pattern):
         workers: Optional[int] = -1,
         measure: str = "halfplane",
     ) -> None:
-        super().__init__(kind, d, seed=seed, rng=rng)
-        self.candidates, self.workers, self.measure = candidates, workers, measure
-
-    @property
-    def is_sequence(self) -> bool:
-        return False
+        super().__init__(kind, d, seed, rng, workers, measure)
+        self.candidates = candidates
 
     def _make(self, n: int, seed: int) -> np.ndarray:
         return _jaggies.search(self.kind, n, self.candidates, seed, self.workers, None, self.measure)[0]
 
 
-class Optimized(Pattern):
+class Optimized(_Searched):
     """Each draw starts from a set of ``kind`` and is optimised with ``evaluations`` evaluations
     of a ``measure`` (the exact half-plane discrepancy by default; ``jaggies.optimize``).
 
@@ -221,12 +229,8 @@ class Optimized(Pattern):
         workers: Optional[int] = -1,
         measure: str = "halfplane",
     ) -> None:
-        super().__init__(kind, d, seed=seed, rng=rng)
-        self.evaluations, self.workers, self.measure = evaluations, workers, measure
-
-    @property
-    def is_sequence(self) -> bool:
-        return False
+        super().__init__(kind, d, seed, rng, workers, measure)
+        self.evaluations = evaluations
 
     def _make(self, n: int, seed: int) -> np.ndarray:
         start = _jaggies.sample(self.kind, n, seed)
