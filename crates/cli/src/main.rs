@@ -50,6 +50,8 @@ enum Command {
     Render(commands::render::Args),
     /// The main job: scenes rendered with every kind of pattern, images, errors and a report.
     Demo(commands::demo::Args),
+    /// A local web page: drag samples, see the worst edge, the dual arrangement and its levels.
+    Explore(commands::explore::Args),
 }
 
 /// Runs the command on `--threads` threads (the library checks the count).
@@ -73,6 +75,7 @@ fn dispatch(command: Command) -> error::Result<()> {
         Command::Scaling(args) => commands::scaling::run(&args),
         Command::Render(args) => commands::render::run(&args),
         Command::Demo(args) => commands::demo::run(&args),
+        Command::Explore(args) => commands::explore::run(&args),
     }
 }
 

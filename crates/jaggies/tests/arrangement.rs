@@ -214,3 +214,30 @@ fn refuses_arrangements_over_the_memory_limit() {
     let a = Arrangement::of(&set).unwrap();
     assert!(a.heap_bytes() <= needed, "{} > {needed}", a.heap_bytes());
 }
+
+#[test]
+fn the_traced_construction_is_the_arrangement_and_each_walk_meets_the_lines_it_crosses() {
+    let mut rng = Rng::new(0xa11a_0007);
+    for case in 0..200 {
+        let family = FAMILIES[case % FAMILIES.len()];
+        let n = 1 + rng.below(25) as usize;
+        let points = generate(&mut rng, family, n);
+        let s = set(&points);
+        let built = Arrangement::of(&s).unwrap();
+        let traced = Arrangement::construction(&s, 1 << 30, &jaggies::Quiet).unwrap();
+        traced.arrangement.validate().unwrap();
+        assert_eq!(traced.arrangement.counts(), built.counts(), "case {case}");
+        assert_eq!(traced.arrangement.vertex_kinds(), built.vertex_kinds(), "case {case}");
+        let lines = built.lines();
+        for (k, step) in traced.steps.iter().enumerate() {
+            assert_eq!(step.visited.len(), built.zone_visits()[k] as usize, "case {case} step {k}");
+            // Line k crosses every earlier line of another slope: the walk meets each of them.
+            for (j, earlier) in lines[..k].iter().enumerate() {
+                if earlier.x != lines[k].x {
+                    assert!(step.visited.iter().any(|e| e.line == j as u32), "case {case}: step {k} missed line {j}");
+                }
+            }
+            assert!(step.visited.iter().all(|e| e.line == jaggies::arrangement::FRAME || e.line <= k as u32));
+        }
+    }
+}

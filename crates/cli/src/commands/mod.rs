@@ -2,6 +2,7 @@ pub mod arrangement;
 pub mod compare;
 pub mod demo;
 pub mod discrepancy;
+pub mod explore;
 pub mod merge;
 pub mod plot;
 pub mod render;

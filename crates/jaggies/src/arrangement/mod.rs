@@ -89,6 +89,56 @@ pub struct Arrangement {
     reserve: (usize, usize, usize),
 }
 
+/// An arrangement with the record of its construction ([`Arrangement::construction`]).
+#[derive(Clone, Debug)]
+pub struct Construction {
+    /// The finished arrangement.
+    pub arrangement: Arrangement,
+    /// Per line, in insertion order (the order of [`Arrangement::lines`]): its zone walk.
+    pub steps: Vec<ZoneStep>,
+}
+
+/// The zone walk that inserted one line.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ZoneStep {
+    /// The half-edges the walk visited, in order, as they were when visited: the boundaries of
+    /// the faces of the earlier lines' arrangement that the new line crosses (the part the walk
+    /// needs), and the edges around the vertices it passes through.
+    pub visited: Vec<VisitedEdge>,
+}
+
+/// A half-edge as a zone walk saw it: the line it lies on and its two ends, named by the lines
+/// that define them (stable while later insertions split the edge).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VisitedEdge {
+    /// The line it lies on (an index into [`Arrangement::lines`]), or [`FRAME`].
+    pub line: u32,
+    /// Where it starts.
+    pub from: VertexKind,
+    /// Where it ends.
+    pub to: VertexKind,
+}
+
+/// What an insertion tells about the half-edges its zone walk visits.
+trait Trace {
+    fn visit(&mut self, arrangement: &Arrangement, h: HalfEdgeId);
+}
+
+impl Trace for () {
+    #[inline(always)]
+    fn visit(&mut self, _: &Arrangement, _: HalfEdgeId) {}
+}
+
+impl Trace for Vec<VisitedEdge> {
+    fn visit(&mut self, a: &Arrangement, h: HalfEdgeId) {
+        self.push(VisitedEdge {
+            line: a.edge_line[h.edge().index()],
+            from: a.vertices[a.dcel.origin(h).index()],
+            to: a.vertices[a.dcel.destination(h).index()],
+        });
+    }
+}
+
 /// The numbers of elements of an arrangement of lines, counted as the lines' own subdivision of the
 /// plane (not the frame): vertices are crossings, edges the pieces of lines between them (unbounded
 /// pieces included), faces the regions of the plane (unbounded ones included).
@@ -225,6 +275,49 @@ impl Arrangement {
         Ok(arrangement)
     }
 
+    /// The construction step by step, for teaching and for drawing it: the arrangement of `set`'s
+    /// dual lines built as [`Arrangement::build`] builds it (lines in lexicographic order of their
+    /// points, so by increasing slope), with, for each inserted line, every half-edge its zone walk
+    /// visited. Refused like `build` when too large; each line is reported to `progress`.
+    ///
+    /// ```
+    /// use jaggies::arrangement::{Arrangement, FRAME};
+    /// use jaggies::{Point, SampleSet};
+    ///
+    /// let set = SampleSet::new(vec![Point::new(0.1, 0.2), Point::new(0.5, 0.9), Point::new(0.8, 0.3)]).unwrap();
+    /// let c = Arrangement::construction(&set, 1 << 30, &jaggies::Quiet).unwrap();
+    /// assert_eq!(c.steps.len(), 3);
+    /// // The first line is drawn across the empty frame without a walk.
+    /// assert!(c.steps[0].visited.is_empty());
+    /// // Each step visited as many half-edges as the arrangement records.
+    /// for (step, &visits) in c.steps.iter().zip(c.arrangement.zone_visits()) {
+    ///     assert_eq!(step.visited.len(), visits as usize);
+    /// }
+    /// // The second line crosses the first: its walk meets the first line's edge.
+    /// assert!(c.steps[1].visited.iter().any(|v| v.line == 0));
+    /// assert!(c.steps[1].visited.iter().any(|v| v.line == FRAME));
+    /// ```
+    pub fn construction(
+        set: &SampleSet,
+        memory_limit: usize,
+        progress: &dyn crate::progress::Progress,
+    ) -> Result<Construction, Error> {
+        let d = Distinct::new(set.points());
+        Arrangement::check_memory(d.len(), memory_limit)?;
+        let (v, e, f) = element_bounds(d.len());
+        let mut arrangement = Arrangement::with_capacity(d.len(), v, e, f);
+        let mut steps = Vec::with_capacity(d.len());
+        for (&p, &w) in d.points.iter().zip(&d.weights) {
+            let mut visited = Vec::new();
+            arrangement.insert_traced(p, w, &mut visited);
+            steps.push(ZoneStep { visited });
+            if !progress.advance(1) {
+                return Err(Error::Cancelled);
+            }
+        }
+        Ok(Construction { arrangement, steps })
+    }
+
     /// An empty arrangement with reserved room.
     pub(crate) fn with_capacity(lines: usize, vertices: usize, edges: usize, faces: usize) -> Arrangement {
         Arrangement {
@@ -352,6 +445,12 @@ impl Arrangement {
     /// Inserts the dual line of `r` (a point not yet inserted) with multiplicity `weight`, by
     /// walking its zone. Returns the number of half-edges the walk visited.
     pub(crate) fn insert(&mut self, r: Point, weight: u32) -> u32 {
+        self.insert_traced(r, weight, &mut ())
+    }
+
+    /// [`Arrangement::insert`], telling `trace` each half-edge the walk visits, as it is when
+    /// visited (before the walk splits it). `()` traces nothing and compiles to the plain walk.
+    fn insert_traced(&mut self, r: Point, weight: u32, trace: &mut impl Trace) -> u32 {
         debug_assert!(!self.lines.contains(&r), "coincident lines are inserted once, with a multiplicity");
         let id = self.lines.len() as u32;
         self.lines.push(r);
@@ -385,6 +484,7 @@ impl Arrangement {
             let mut g = from;
             loop {
                 visits += 1;
+                trace.visit(self, g);
                 let w = self.dcel.destination(g);
                 match self.side(w, r) {
                     Sign::Negative => g = self.dcel.next(g),
@@ -392,7 +492,7 @@ impl Arrangement {
                         // The line leaves this face through the vertex w.
                         let to = self.dcel.next(g);
                         self.split_face(from, to, id);
-                        from = self.wedge_beyond(w, r, &mut visits);
+                        from = self.wedge_beyond(w, r, &mut visits, trace);
                         break;
                     }
                     Sign::Positive => {
@@ -456,11 +556,12 @@ impl Arrangement {
     /// `w`, forward half-edges point right, at angles increasing with slope, and backward ones left;
     /// so it is the forward one with the largest slope below `r*`'s, or, if none is below, the
     /// backward one with the largest slope. Decided by comparing slopes.
-    fn wedge_beyond(&self, w: VertexId, r: Point, visits: &mut u32) -> HalfEdgeId {
+    fn wedge_beyond(&self, w: VertexId, r: Point, visits: &mut u32, trace: &mut impl Trace) -> HalfEdgeId {
         let mut right: Option<(Point, HalfEdgeId)> = None;
         let mut left: Option<(Point, HalfEdgeId)> = None;
         for h in self.dcel.around(w) {
             *visits += 1;
+            trace.visit(self, h);
             let s = self.lines[self.edge_line[h.edge().index()] as usize];
             let steeper =
                 |best: &Option<(Point, HalfEdgeId)>| best.is_none_or(|(b, _)| cmp_f64(s.x, b.x) == Ordering::Greater);
