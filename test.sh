@@ -32,3 +32,17 @@ cargo build -q -p jaggies-cli
     ../../target/venv/bin/python -m pytest -q -p no:cacheprovider tests benchmarks --benchmark-disable
     ../../target/venv/bin/python -m pytest -q -p no:cacheprovider --doctest-modules --pyargs jaggies
 )
+# The explorer in a real browser: Debian's chromium and chromedriver (installed when missing), driven
+# over WebDriver by Selenium from the same virtual environment; screenshots in
+# target/explorer-screenshots/.
+if ! command -v "${CHROMIUM:-chromium}" >/dev/null || ! command -v "${CHROMEDRIVER:-chromedriver}" >/dev/null; then
+    SUDO=""
+    if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+    echo "test.sh: installing chromium and chromium-driver from Debian's packages for the browser test" >&2
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium chromium-driver >/dev/null
+fi
+"$VENV/bin/python" -m pip install -q --disable-pip-version-check -r crates/explorer/browser/requirements.txt
+JAGGIES_CLI="$PWD/target/debug/jaggies" CHROMIUM="$(command -v "${CHROMIUM:-chromium}")" \
+    CHROMEDRIVER="$(command -v "${CHROMEDRIVER:-chromedriver}")" \
+    "$VENV/bin/python" -m pytest -q -p no:cacheprovider -s crates/explorer/browser

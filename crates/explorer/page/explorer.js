@@ -352,7 +352,13 @@ function showValue() {
   const m = r.measured;
   $("d-name").textContent = m.measure === "halfplane" ? "D" : m.measure;
   $("d-value").textContent = String(m.discrepancy);
-  $("d-exact").textContent = m.exact ? `exact ${m.exact}` : m.squared ? "(squared, as scipy)" : "";
+  // A long exact value is cut for the eye; the whole of it is in the title (and in `data-exact`).
+  const exact = m.exact || "";
+  $("d-exact").dataset.exact = exact;
+  $("d-exact").title = exact ? `exact ${exact}` : "";
+  $("d-exact").textContent = exact
+    ? `exact ${exact.length > 40 ? exact.slice(0, 18) + "…" + exact.slice(-18) + ` (${exact.length} characters)` : exact}`
+    : m.squared ? "(squared, as scipy)" : "";
   const h = r.halfplane;
   let words = m.witness ? m.witness.description : `half-plane D = ${h.discrepancy}`;
   if (m.measure !== "halfplane") words += `; half-plane D = ${h.discrepancy}`;
@@ -448,11 +454,7 @@ function fitDual() {
   if (!a) return;
   let xs = a.vertices.map((v) => v.at[0]);
   let ys = a.vertices.map((v) => v.at[1]);
-  const w = state.result && state.result.halfplane.dual.vertex;
-  if (w) {
-    xs.push(w[0]);
-    ys.push(w[1]);
-  }
+  const w = state.result && samePoints(state.resultPoints, state.points) && state.result.halfplane.dual.vertex;
   // The middle 90% when a few crossings lie far away (nearly parallel dual lines).
   const window = (values) => {
     values.sort((p, q) => p - q);
@@ -470,6 +472,13 @@ function fitDual() {
   }
   if (!(x1 > x0)) { x0 -= 1; x1 += 1; }
   if (!(y1 > y0)) { y0 -= 1; y1 += 1; }
+  // The witness's vertex is always in view, however far it lies.
+  if (w) {
+    x0 = Math.min(x0, w[0]);
+    x1 = Math.max(x1, w[0]);
+    y0 = Math.min(y0, w[1]);
+    y1 = Math.max(y1, w[1]);
+  }
   const px = 0.08 * (x1 - x0);
   const py = 0.08 * (y1 - y0);
   state.view = { x0: x0 - px, x1: x1 + px, y0: y0 - py, y1: y1 + py };
