@@ -238,6 +238,21 @@ def test_stop_cancels_an_optimisation(page, server):
     assert page.find_element(By.ID, "optimize").is_enabled()
 
 
+def test_closing_the_page_stops_its_optimisation(page, server):
+    first = page.current_window_handle
+    page.switch_to.new_window("tab")
+    page.get(server)
+    wait_idle(page)
+    evaluations = page.find_element(By.ID, "evaluations")
+    evaluations.clear()
+    evaluations.send_keys("2000000")
+    page.find_element(By.ID, "optimize").click()
+    wait_for(lambda: api(server, "/api/jobs")["running"] == 1, "the optimisation to start")
+    page.close()
+    page.switch_to.window(first)
+    wait_for(lambda: api(server, "/api/jobs")["running"] == 0, "the closed page's job to stop", timeout=10)
+
+
 def test_a_bad_import_shows_the_command_lines_error_and_the_page_goes_on(page, tmp_path):
     bad = tmp_path / "bad.txt"
     bad.write_text("0.5 0.5\n1.5 0.2\n")
