@@ -52,6 +52,10 @@ enum Command {
     Demo(commands::demo::Args),
     /// A local web page: drag samples, see the worst edge, the dual arrangement and its levels.
     Explore(commands::explore::Args),
+    /// The atlas of best known sets: build it, check every entry exactly.
+    Atlas(commands::atlas::Args),
+    /// The atlas's best known set of n points (the copy built into the binary, or --dir).
+    Best(commands::atlas::BestArgs),
 }
 
 /// Runs the command on `--threads` threads (the library checks the count).
@@ -76,6 +80,8 @@ fn dispatch(command: Command) -> error::Result<()> {
         Command::Render(args) => commands::render::run(&args),
         Command::Demo(args) => commands::demo::run(&args),
         Command::Explore(args) => commands::explore::run(&args),
+        Command::Atlas(args) => commands::atlas::run(&args),
+        Command::Best(args) => commands::atlas::best(&args),
     }
 }
 

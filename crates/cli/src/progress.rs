@@ -63,6 +63,18 @@ impl Bar {
     pub fn finish_and_clear(&self) {
         self.0.finish_and_clear();
     }
+
+    /// Says what is being done now.
+    pub fn set_message(&self, what: String) {
+        self.0.set_message(what);
+    }
+
+    /// A line above the bar (when the bar is hidden, nothing: the caller prints its results).
+    pub fn println(&self, line: &str) {
+        if !self.0.is_hidden() {
+            self.0.println(line);
+        }
+    }
 }
 
 impl jaggies::progress::Progress for Bar {

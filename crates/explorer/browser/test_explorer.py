@@ -221,6 +221,21 @@ def test_the_dual_view_highlights_the_witness_vertex_at_its_level(page, tmp_path
     page.find_element(By.ID, "dual-view").screenshot(str(SHOTS / "dual.png"))
 
 
+def test_a_permalink_brings_back_the_same_points_and_value(page):
+    points = page.execute_script("return explorer.state.points")
+    value = shown_value(page)
+    page.find_element(By.ID, "permalink").click()
+    link = wait_for(lambda: "#" in page.current_url and page.current_url, "the permalink")
+    first = page.current_window_handle
+    page.switch_to.new_window("tab")
+    page.get(link)
+    wait_idle(page)
+    assert page.execute_script("return explorer.state.points") == points
+    assert shown_value(page) == value
+    page.close()
+    page.switch_to.window(first)
+
+
 def test_stop_cancels_an_optimisation(page, server):
     evaluations = page.find_element(By.ID, "evaluations")
     evaluations.clear()

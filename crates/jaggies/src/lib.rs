@@ -24,7 +24,8 @@
 //!   the dual line arrangement in a DCEL.
 //! - [`measures`]: the other measures (random-edge, star, scipy's L2 family) and the power
 //!   [`measures::spectrum`], behind one [`Measure`].
-//! - [`sampling`]: the pattern generators; [`search`]: best-of-K and the optimiser.
+//! - [`sampling`]: the pattern generators; [`search`]: best-of-K and the optimiser; [`atlas`]: the
+//!   best known sets as checked data.
 //! - [`text`]: the sample-set text format; [`progress`], [`Error`], [`memory`]: what long work
 //!   reports, how it fails, what it may use.
 //!
@@ -34,6 +35,7 @@
 #![warn(missing_docs)]
 
 pub mod arrangement;
+pub mod atlas;
 pub mod construct;
 pub mod discrepancy;
 pub mod dual;

@@ -91,14 +91,9 @@ impl PixelPatterns {
     }
 }
 
-/// Symmetry `s` (0..8) of the square: a transposition and two mirrors `x ↦ 1 − x` (a sample at 0
-/// goes to 1, the far edge of the closed pixel).
+/// Symmetry `s` (0..8) of the square (the library's, [`jaggies::atlas::symmetry`]).
 fn symmetry(s: u64, p: Point) -> Point {
-    let flip = |v: f64| 1.0 - v;
-    let (x, y) = if s & 4 != 0 { (p.y, p.x) } else { (p.x, p.y) };
-    let x = if s & 1 != 0 { flip(x) } else { x };
-    let y = if s & 2 != 0 { flip(y) } else { y };
-    Point::new(x, y)
+    jaggies::atlas::symmetry(s as u8, p)
 }
 
 /// The nearest hit of the scene's objects, with the object's index.

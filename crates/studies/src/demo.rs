@@ -73,9 +73,10 @@ impl Entry {
     }
 }
 
-fn entries() -> Vec<Entry> {
+/// The demo's patterns; the atlas's set and pool when the atlas has both for `spp` samples.
+fn entries(spp: usize) -> Vec<Entry> {
     let e = |slug, spec, mode| Entry { slug, spec, mode };
-    vec![
+    let mut list = vec![
         e("grid", PatternSpec::Kind(Kind::Grid), PerPixel::Same),
         e("random", PatternSpec::Kind(Kind::Random), PerPixel::Same),
         e("jittered", PatternSpec::Kind(Kind::Jittered), PerPixel::Same),
@@ -85,11 +86,18 @@ fn entries() -> Vec<Entry> {
         e("jittered-per-pixel", PatternSpec::Kind(Kind::Jittered), PerPixel::Scramble),
         e("best-pool", PatternSpec::Best, PerPixel::Pool),
         e("optimised-pool", PatternSpec::Optimised, PerPixel::Pool),
-    ]
+        e("sobol-per-pixel", PatternSpec::Kind(Kind::Sobol), PerPixel::Scramble),
+    ];
+    let measure = jaggies::Measure::HalfPlane;
+    if crate::atlas::embedded(measure, spp).is_some() && crate::atlas::embedded_pool(measure, spp).is_some() {
+        list.push(e("atlas", PatternSpec::Atlas, PerPixel::Same));
+        list.push(e("atlas-pool", PatternSpec::Atlas, PerPixel::Pool));
+    }
+    list
 }
 
 /// The patterns that use the same set in every pixel (whose error is bounded by their D).
-const FIXED: [&str; 5] = ["grid", "random", "jittered", "best", "optimised"];
+const FIXED: [&str; 6] = ["grid", "random", "jittered", "best", "optimised", "atlas"];
 
 /// One pattern in one scene.
 pub struct PatternResult {
@@ -149,8 +157,8 @@ fn crop_window(scene: &str, width: usize, height: usize) -> (usize, usize, usize
 impl Demo {
     /// The units of work [`Demo::run`] reports: exact evaluations for the patterns, then rows.
     pub fn units(&self) -> u64 {
-        let choosing: u64 = entries().iter().map(|e| e.sampling(self).units()).sum();
-        choosing + 4 * (entries().len() as u64 + 1) * self.height as u64
+        let choosing: u64 = entries(self.spp).iter().map(|e| e.sampling(self).units()).sum();
+        choosing + 4 * (entries(self.spp).len() as u64 + 1) * self.height as u64
     }
 
     /// Chooses the patterns, renders the scenes and measures the errors, reporting to `progress`.
@@ -177,7 +185,7 @@ impl Demo {
             ("checkerboard", Scene::checkerboard(), None),
             ("spheres", Scene::spheres(), None),
         ];
-        let list = entries();
+        let list = entries(self.spp);
         let resolved: Vec<Resolved> =
             list.iter().map(|e| e.sampling(self).resolve(progress)).collect::<Result<_, _>>()?;
         let quiet = jaggies::Quiet;
@@ -386,7 +394,7 @@ impl Report {
         let grid_bound = 1.0 / (2.0 * (self.settings.spp as f64).sqrt());
         let all_bounded = fixed.iter().all(|r| r.errors.max <= r.discrepancy + 1e-6);
         // Which fixed pattern has the smallest max error on this edge: computed, not assumed.
-        let smallest = fixed.iter().min_by(|a, b| a.errors.max.total_cmp(&b.errors.max)).expect("five patterns");
+        let smallest = fixed.iter().min_by(|a, b| a.errors.max.total_cmp(&b.errors.max)).expect("the fixed patterns");
         let grid_place = if smallest.slug == "grid" {
             format!("has the smallest max error of the fixed patterns, {}", format_significant(grid.errors.max, 3))
         } else {
@@ -441,6 +449,35 @@ impl Report {
             format_significant(pool.errors.max, 3),
             format_significant(pool.discrepancy, 3),
         );
+        // The atlas's pool per pixel against the re-randomised patterns, on both edges.
+        for scene in ["halfplane", "halfplane-45"] {
+            let (Some(atlas_pool), Some(jittered), Some(sobol)) = (
+                self.find(scene, "atlas-pool"),
+                self.find(scene, "jittered-per-pixel"),
+                self.find(scene, "sobol-per-pixel"),
+            ) else {
+                continue;
+            };
+            let beats = |a: f64, b: f64, c: f64| if a < b && a < c { "beats both" } else { "does **not** beat both" };
+            let _ = writeln!(
+                md,
+                "- **Near-optimal pools per pixel** (`{scene}`). The atlas's pool of {} sets within 5% of the best \
+                 known {}-point set, one per pixel: max error {} against {} (jittered per pixel) and {} (Owen-scrambled \
+                 Sobol' per pixel): it {} on max error; RMSE {} against {} and {}: it {} on RMSE.",
+                crate::atlas::embedded_pool(jaggies::Measure::HalfPlane, self.settings.spp)
+                    .and_then(Result::ok)
+                    .map_or(0, |p| p.members.len()),
+                self.settings.spp,
+                format_significant(atlas_pool.errors.max, 3),
+                format_significant(jittered.errors.max, 3),
+                format_significant(sobol.errors.max, 3),
+                beats(atlas_pool.errors.max, jittered.errors.max, sobol.errors.max),
+                format_significant(atlas_pool.errors.rmse, 3),
+                format_significant(jittered.errors.rmse, 3),
+                format_significant(sobol.errors.rmse, 3),
+                beats(atlas_pool.errors.rmse, jittered.errors.rmse, sobol.errors.rmse),
+            );
+        }
         md
     }
 

@@ -17,6 +17,8 @@ pub enum PatternSpec {
     Best,
     /// A jittered set optimised with `candidates` exact evaluations.
     Optimised,
+    /// The atlas's best known half-plane set of `spp` points (its pool, per pixel).
+    Atlas,
     /// A given set (a file's points), with the name it is shown by.
     Given {
         /// The set.
@@ -104,6 +106,7 @@ fn fixed_set(
             Ok(points.clone())
         }
         PatternSpec::Kind(kind) => Ok(generate(*kind, spp, seed)?.into_points()),
+        PatternSpec::Atlas => atlas_entry(spp),
     }
 }
 
@@ -159,6 +162,7 @@ impl Sampling {
             PatternSpec::Kind(k) => k.name().to_string(),
             PatternSpec::Best => format!("best of {candidates} jittered"),
             PatternSpec::Optimised => format!("optimised ({candidates} evaluations)"),
+            PatternSpec::Atlas => format!("atlas (n = {spp})"),
             PatternSpec::Given { name, .. } => name.clone(),
         };
         let (patterns, sets, suffix) = match mode {
@@ -173,9 +177,13 @@ impl Sampling {
                         message: "pool needs a generator, best or optimised: one given set is one set".into(),
                     });
                 }
-                let sets: Vec<Vec<Point>> = (0..POOL as u64)
-                    .map(|k| fixed_set(spec, spp, seed.wrapping_add(k), candidates, progress))
-                    .collect::<Result<_, _>>()?;
+                let sets: Vec<Vec<Point>> = if *spec == PatternSpec::Atlas {
+                    atlas_pool(spp)?
+                } else {
+                    (0..POOL as u64)
+                        .map(|k| fixed_set(spec, spp, seed.wrapping_add(k), candidates, progress))
+                        .collect::<Result<_, _>>()?
+                };
                 (PixelPatterns::Pool { sets: sets.clone(), seed }, sets, ", pool per pixel")
             }
             PerPixel::Scramble => match spec {
@@ -200,4 +208,26 @@ impl Sampling {
         };
         Ok(Resolved { patterns, label: format!("{name}{suffix}"), sets })
     }
+}
+
+/// The embedded atlas entry of `n` points.
+fn atlas_entry(n: usize) -> Result<Vec<Point>, Error> {
+    let entry = crate::atlas::embedded(jaggies::Measure::HalfPlane, n).ok_or_else(|| Error::InvalidArgument {
+        name: "spp",
+        message: format!(
+            "the atlas has no entry for {n} samples per pixel (it has 1 to 64, 81, 100, 128, 144, 196, 256)"
+        ),
+    })?;
+    let entry = entry.map_err(|e| Error::InvalidArgument { name: "atlas", message: e.to_string() })?;
+    Ok(entry.points)
+}
+
+/// The embedded pool of `n` points.
+fn atlas_pool(n: usize) -> Result<Vec<Vec<Point>>, Error> {
+    let pool = crate::atlas::embedded_pool(jaggies::Measure::HalfPlane, n).ok_or_else(|| Error::InvalidArgument {
+        name: "spp",
+        message: format!("the atlas has no pool for {n} samples per pixel (pools go up to 64)"),
+    })?;
+    let pool = pool.map_err(|message| Error::InvalidArgument { name: "atlas", message })?;
+    Ok(pool.members.iter().map(|m| m.points.iter().map(|&[x, y]| Point::new(x, y)).collect()).collect())
 }

@@ -1,4 +1,5 @@
 pub mod arrangement;
+pub mod atlas;
 pub mod compare;
 pub mod demo;
 pub mod discrepancy;

@@ -46,6 +46,8 @@ pub enum PatternArg {
     Best,
     /// An optimised set.
     Optimised,
+    /// The atlas's best known set of `--spp` points (16 by default).
+    Atlas,
     /// A file of samples.
     File(PathBuf),
 }
@@ -54,13 +56,14 @@ pub fn parse_pattern(s: &str) -> std::result::Result<PatternArg, String> {
     match s {
         "best" => Ok(PatternArg::Best),
         "optimised" | "optimized" => Ok(PatternArg::Optimised),
+        "atlas" => Ok(PatternArg::Atlas),
         _ => {
             if let Some(path) = s.strip_prefix("file:") {
                 return Ok(PatternArg::File(PathBuf::from(path)));
             }
             match parse_kind(s) {
                 Ok(kind) => Ok(PatternArg::Kind(kind)),
-                Err(_) if s.is_empty() => Err("a pattern: a generator, best, optimised or a file".into()),
+                Err(_) if s.is_empty() => Err("a pattern: a generator, best, optimised, atlas or a file".into()),
                 Err(_) => Ok(PatternArg::File(PathBuf::from(s))),
             }
         }
@@ -70,6 +73,7 @@ pub fn parse_pattern(s: &str) -> std::result::Result<PatternArg, String> {
 /// The pattern for the studies crate (a file is read here, its errors naming it).
 fn pattern_spec(arg: &PatternArg) -> Result<PatternSpec> {
     Ok(match arg {
+        PatternArg::Atlas => PatternSpec::Atlas,
         PatternArg::Kind(k) => PatternSpec::Kind(*k),
         PatternArg::Best => PatternSpec::Best,
         PatternArg::Optimised => PatternSpec::Optimised,
@@ -122,8 +126,9 @@ pub struct Args {
     pub out: PathBuf,
     #[command(flatten)]
     pub image: ImageArgs,
-    /// A generator (grid, jittered, ...), best (best of --candidates jittered sets), optimised, or
-    /// a file of samples (a path; file:PATH if the path is also a pattern's name).
+    /// A generator (grid, jittered, ...), best (best of --candidates jittered sets), optimised,
+    /// atlas (the atlas's best known set of --spp points), or a file of samples (a path;
+    /// file:PATH if the path is also a pattern's name).
     #[arg(long, value_parser = parse_pattern, default_value = "jittered")]
     pub pattern: PatternArg,
     /// How each pixel's samples are chosen.

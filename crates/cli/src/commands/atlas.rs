@@ -1,0 +1,335 @@
+//! `jaggies atlas build|check` and `jaggies best`: the atlas of best known sets (the studies
+//! crate's `atlas`, the library's `jaggies::atlas`).
+
+use crate::error::{input, Result};
+use crate::output::{print, OutputFile};
+use crate::progress;
+use jaggies::atlas::file_name;
+use jaggies::measures::Measure;
+use jaggies_studies::atlas::{self as studies_atlas, Budget, Built, SIZES};
+use std::path::PathBuf;
+
+#[derive(clap::Subcommand, Debug)]
+pub enum Command {
+    /// Search each size and write its entry when strictly better than the one there (resumable:
+    /// sizes already built with the same budget and seed are skipped).
+    Build(BuildArgs),
+    /// Re-verify every entry exactly: its value, its exact rational, its name; a half-plane entry
+    /// must be at or below the grid. Exit code 2 if any entry is wrong.
+    Check(CheckArgs),
+    /// The atlas against the grid and the generators' means: docs/atlas.md and two log-log plots.
+    Report(ReportArgs),
+    /// The atlas for a renderer: a C/C++ header of float tables, JSON, or a numpy array.
+    Export(ExportArgs),
+    /// Pools for per-pixel use: for each size, distinct sets within 5% of the entry (its 8
+    /// symmetries and those of independent optimisations), in pools/<measure>/nNNN.json.
+    Pool(PoolArgs),
+}
+
+#[derive(clap::Args, Debug)]
+pub struct PoolArgs {
+    /// The atlas directory.
+    #[arg(long, default_value = "atlas")]
+    pub dir: PathBuf,
+    /// Sizes (lists and ranges a..b); `all` is 1 to 64.
+    #[arg(long, default_value = "1..64", value_parser = parse_sizes)]
+    pub sizes: Sizes,
+    /// Independent optimisations per size.
+    #[arg(long, default_value_t = 2)]
+    pub runs: u64,
+    /// Exact evaluations of each optimisation.
+    #[arg(long, default_value_t = 100_000)]
+    pub budget: usize,
+    /// The measure.
+    #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
+    pub measure: Measure,
+    #[command(flatten)]
+    pub seed: crate::args::SeedArg,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ExportFormat {
+    /// A C/C++ header: `JAGGIES_ATLAS_POINTS[total][2]` floats with sizes, offsets and values.
+    C,
+    /// JSON: every entry with its header and exact points.
+    Json,
+    /// A numpy .npy array of float64 rows (n, x, y).
+    Npy,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct ExportArgs {
+    /// The format.
+    #[arg(long, value_enum)]
+    pub format: ExportFormat,
+    /// Write here (atomically) instead of standard output (required for npy).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Read the atlas from this directory instead of the copy built into the binary.
+    #[arg(long)]
+    pub dir: Option<PathBuf>,
+    /// The measure.
+    #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
+    pub measure: Measure,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct ReportArgs {
+    /// The atlas directory.
+    #[arg(long, default_value = "atlas")]
+    pub dir: PathBuf,
+    /// Directory for atlas.md, atlas.png and atlas-c.png.
+    #[arg(long, default_value = "docs")]
+    pub out: PathBuf,
+    /// Seeds per randomised generator.
+    #[arg(long, default_value_t = 16)]
+    pub seeds: u64,
+    /// The measure.
+    #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
+    pub measure: Measure,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct BuildArgs {
+    /// The atlas directory (entries are `<measure>/nNNN.txt`).
+    #[arg(long, default_value = "atlas")]
+    pub dir: PathBuf,
+    /// Sizes to build: a list of n and ranges `a..b` (inclusive); `all` is the atlas's 70 sizes.
+    #[arg(long, default_value = "all", value_parser = parse_sizes)]
+    pub sizes: Sizes,
+    /// Exact evaluations of the optimiser per size.
+    #[arg(long, default_value_t = 100_000)]
+    pub budget: usize,
+    /// The measure.
+    #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
+    pub measure: Measure,
+    #[command(flatten)]
+    pub seed: crate::args::SeedArg,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct CheckArgs {
+    /// The atlas directory.
+    #[arg(long, default_value = "atlas")]
+    pub dir: PathBuf,
+}
+
+#[derive(clap::Args, Debug)]
+pub struct BestArgs {
+    /// Number of points.
+    #[arg(short, long)]
+    pub n: usize,
+    /// The measure.
+    #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
+    pub measure: Measure,
+    /// Read the entry from this atlas directory instead of the copy built into the binary.
+    #[arg(long)]
+    pub dir: Option<PathBuf>,
+    /// Write the entry to this file (atomically) instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Sizes(pub Vec<usize>);
+
+fn parse_sizes(text: &str) -> std::result::Result<Sizes, String> {
+    if text == "all" {
+        return Ok(Sizes(SIZES.to_vec()));
+    }
+    let mut sizes = Vec::new();
+    for part in text.split(',').map(str::trim) {
+        let number = |s: &str| s.parse::<usize>().map_err(|_| format!("'{s}' is not a number of points"));
+        match part.split_once("..") {
+            Some((a, b)) => {
+                let (a, b) = (number(a)?, number(b)?);
+                if a > b {
+                    return Err(format!("'{part}': the range is empty"));
+                }
+                sizes.extend(a..=b);
+            }
+            None => sizes.push(number(part)?),
+        }
+    }
+    if sizes.contains(&0) {
+        return Err("a set has at least one point".into());
+    }
+    sizes.sort_unstable();
+    sizes.dedup();
+    Ok(Sizes(sizes))
+}
+
+pub fn run(args: &Args) -> Result<()> {
+    match &args.command {
+        Command::Build(a) => build(a),
+        Command::Check(a) => check(a),
+        Command::Report(a) => report(a),
+        Command::Export(a) => export(a),
+        Command::Pool(a) => pool(a),
+    }
+}
+
+fn build(args: &BuildArgs) -> Result<()> {
+    let budget = Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure };
+    if args.budget == 0 {
+        return Err(input("--budget: at least one evaluation"));
+    }
+    let directory = args.dir.join(args.measure.name());
+    std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
+    let units = args.sizes.0.len() as u64 * (args.budget + studies_atlas::START_CANDIDATES) as u64;
+    let bar = progress::bar(units, "building the atlas");
+    let mut lines = String::new();
+    for &n in &args.sizes.0 {
+        jaggies::sampling::check_points(n)?;
+        bar.set_message(format!("building the atlas: n = {n}"));
+        let path = args.dir.join(file_name(args.measure, n));
+        let line = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
+            Built::Better { entry, previous } => {
+                OutputFile::prepare(&path)?.write(entry.to_text().as_bytes())?;
+                match previous {
+                    Some(p) => format!("{}: {} (was {p})\n", path.display(), entry.value),
+                    None => format!("{}: {} (new)\n", path.display(), entry.value),
+                }
+            }
+            Built::Kept { entry, found } => {
+                format!("{}: {} kept (the search found {found})\n", path.display(), entry.value)
+            }
+            Built::Skipped { entry } => {
+                jaggies::Progress::advance(&bar, args.budget as u64 + studies_atlas::START_CANDIDATES as u64);
+                format!("{}: {} (already built with this budget and seed)\n", path.display(), entry.value)
+            }
+        };
+        bar.println(line.trim_end());
+        lines.push_str(&line);
+    }
+    bar.finish_and_clear();
+    print(&lines)
+}
+
+fn check(args: &CheckArgs) -> Result<()> {
+    let checked = studies_atlas::check_dir(&args.dir).map_err(|e| input(format!("{}: {e}", args.dir.display())))?;
+    if checked.is_empty() {
+        return Err(input(format!("{}: no atlas entries (<measure>/nNNN.txt)", args.dir.display())));
+    }
+    let wrong: Vec<String> = checked
+        .iter()
+        .filter_map(|c| c.outcome.as_ref().err().map(|e| format!("{}: {e}", args.dir.join(&c.name).display())))
+        .collect();
+    if !wrong.is_empty() {
+        return Err(input(format!(
+            "{} of {} atlas entries are wrong:\n{}",
+            wrong.len(),
+            checked.len(),
+            wrong.join("\n")
+        )));
+    }
+    print(&format!("{} atlas entries and pools checked exactly: all correct\n", checked.len()))
+}
+
+pub fn best(args: &BestArgs) -> Result<()> {
+    let name = file_name(args.measure, args.n);
+    let entry = match &args.dir {
+        Some(dir) => studies_atlas::read(dir, args.measure, args.n)
+            .ok_or_else(|| input(format!("{}: no such entry", dir.join(&name).display())))?,
+        None => studies_atlas::embedded(args.measure, args.n).ok_or_else(|| {
+            input(format!(
+                "the atlas has no {} entry for n = {} (its sizes: 1 to 64, 81, 100, 128, 144, 196, 256)",
+                args.measure, args.n
+            ))
+        })?,
+    }
+    .map_err(|e| input(format!("{name}: {e}")))?;
+    let text = entry.to_text();
+    match &args.out {
+        Some(path) => OutputFile::prepare(path)?.write(text.as_bytes()),
+        None => print(&text),
+    }
+}
+
+fn report(args: &ReportArgs) -> Result<()> {
+    use jaggies_studies::figures::painter::Format;
+    let (md, png, png_c) = (args.out.join("atlas.md"), args.out.join("atlas.png"), args.out.join("atlas-c.png"));
+    let files = [OutputFile::prepare(&md)?, OutputFile::prepare(&png)?, OutputFile::prepare(&png_c)?];
+    let units = SIZES.len() as u64 * (1 + (studies_atlas::COMPARED.len() as u64 - 1) * args.seeds.max(1));
+    let bar = progress::bar(units, "comparing the atlas with the generators");
+    let report = studies_atlas::report(&args.dir, args.measure, args.seeds, &bar)?;
+    bar.finish_and_clear();
+    if report.rows.is_empty() {
+        return Err(input(format!("{}: no {} entries", args.dir.display(), args.measure)));
+    }
+    let command = format!(
+        "jaggies atlas report --dir {} --out {} --seeds {} --measure {}",
+        args.dir.display(),
+        args.out.display(),
+        args.seeds,
+        args.measure
+    );
+    let [md_file, png_file, png_c_file] = files;
+    md_file.write(report.markdown(&command).as_bytes())?;
+    png_file.write(&report.plot(Format::Png, false))?;
+    png_c_file.write(&report.plot(Format::Png, true))?;
+    let failures = report.failures();
+    print(&format!(
+        "{}: {} entries; {}\n",
+        md.display(),
+        report.rows.len(),
+        if failures.is_empty() {
+            "every one below every generator's mean and at or below the grid".to_string()
+        } else {
+            format!("not below every generator's mean at n = {failures:?}")
+        }
+    ))
+}
+
+fn export(args: &ExportArgs) -> Result<()> {
+    if args.format == ExportFormat::Npy && args.out.is_none() {
+        return Err(input("--format npy: a binary array; give --out FILE.npy"));
+    }
+    let out = args.out.as_deref().map(OutputFile::prepare).transpose()?;
+    let entries = studies_atlas::entries(args.dir.as_deref(), args.measure)?;
+    if entries.is_empty() {
+        return Err(input(format!("the atlas has no {} entries", args.measure)));
+    }
+    let bytes = match args.format {
+        ExportFormat::C => studies_atlas::export_c(&entries).into_bytes(),
+        ExportFormat::Json => studies_atlas::export_json(&entries).into_bytes(),
+        ExportFormat::Npy => studies_atlas::export_npy(&entries),
+    };
+    match out {
+        Some(file) => file.write(&bytes),
+        None => print(&String::from_utf8(bytes).expect("the text formats are UTF-8")),
+    }
+}
+
+fn pool(args: &PoolArgs) -> Result<()> {
+    let budget = Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure };
+    let directory = args.dir.join("pools").join(args.measure.name());
+    std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
+    let units = args.sizes.0.len() as u64 * args.runs * (args.budget + studies_atlas::START_CANDIDATES) as u64;
+    let bar = progress::bar(units.max(1), "building the pools");
+    let mut lines = String::new();
+    for &n in &args.sizes.0 {
+        bar.set_message(format!("building the pools: n = {n}"));
+        let best = studies_atlas::read(&args.dir, args.measure, n)
+            .ok_or_else(|| {
+                input(format!("{}: no entry to pool around", args.dir.join(file_name(args.measure, n)).display()))
+            })?
+            .map_err(|e| input(format!("{}: {e}", file_name(args.measure, n))))?;
+        let pool = studies_atlas::build_pool(&best, args.runs, &budget, &bar)?;
+        let path = args.dir.join(studies_atlas::pool_file_name(args.measure, n));
+        let mut text = serde_json::to_string_pretty(&pool).map_err(|e| crate::error::internal(e.to_string()))?;
+        text.push('\n');
+        OutputFile::prepare(&path)?.write(text.as_bytes())?;
+        let line = format!("{}: {} sets within 5% of {}\n", path.display(), pool.members.len(), best.value);
+        bar.println(line.trim_end());
+        lines.push_str(&line);
+    }
+    bar.finish_and_clear();
+    print(&lines)
+}

@@ -1,0 +1,308 @@
+//! The atlas: every entry of the repository's `atlas/` re-verified exactly by `jaggies atlas check`
+//! (so a wrong entry cannot land), a hand-edited entry caught, `jaggies best` the same as the files,
+//! and `atlas build` only ever lowering an entry.
+
+mod common;
+
+use common::jaggies;
+use std::path::{Path, PathBuf};
+
+fn repository_atlas() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../atlas")
+}
+
+fn text(o: &std::process::Output) -> (String, String) {
+    (String::from_utf8(o.stdout.clone()).unwrap(), String::from_utf8(o.stderr.clone()).unwrap())
+}
+
+fn header(entry: &str, key: &str) -> String {
+    let prefix = format!("# {key}: ");
+    entry.lines().find_map(|l| l.strip_prefix(&prefix)).unwrap_or_else(|| panic!("no {key}")).to_string()
+}
+
+fn temporary_atlas(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("jaggies-atlas-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("halfplane")).unwrap();
+    dir
+}
+
+const SIZES: [usize; 70] = {
+    let mut sizes = [0usize; 70];
+    let mut k = 0;
+    while k < 64 {
+        sizes[k] = k + 1;
+        k += 1;
+    }
+    let more = [81, 100, 128, 144, 196, 256];
+    let mut j = 0;
+    while j < 6 {
+        sizes[64 + j] = more[j];
+        j += 1;
+    }
+    sizes
+};
+
+#[test]
+fn every_entry_of_the_repository_atlas_is_exactly_what_it_claims() {
+    for n in SIZES {
+        let path = repository_atlas().join(format!("halfplane/n{n:03}.txt"));
+        assert!(path.is_file(), "the atlas has no half-plane entry for n = {n}");
+    }
+    let o = jaggies(&["atlas", "check", "--dir", repository_atlas().to_str().unwrap()], "");
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    let count: usize = out.split_whitespace().next().unwrap().parse().unwrap();
+    assert!(count >= SIZES.len(), "{out}");
+}
+
+#[test]
+fn a_hand_edited_entry_fails_the_check_naming_the_file() {
+    let original = std::fs::read_to_string(repository_atlas().join("halfplane/n016.txt")).unwrap();
+    let value = header(&original, "value");
+    let exact = header(&original, "exact");
+    let lowered = format!("{}", value.parse::<f64>().unwrap() * 0.9);
+    let first_point = original.lines().find(|l| !l.starts_with('#')).unwrap().to_string();
+    let (x, y) = first_point.split_once(' ').unwrap();
+    let moved = format!("{} {y}", x.parse::<f64>().unwrap() * 0.5);
+    let edits: Vec<(&str, String, &str)> = vec![
+        (
+            "the value",
+            original.replace(&format!("# value: {value}"), &format!("# value: {lowered}")),
+            "the header claims",
+        ),
+        ("the exact value", original.replace(&exact, "1/12"), "not the 1/12 the header claims"),
+        ("a point", original.replacen(&first_point, &moved, 1), "the header claims"),
+        ("the size", original.replace("# n: 16", "# n: 15"), "n: the header says 15 points, the entry has 16"),
+    ];
+    for (what, edited, message) in edits {
+        let dir = temporary_atlas("edited");
+        std::fs::write(dir.join("halfplane/n016.txt"), edited).unwrap();
+        let o = jaggies(&["atlas", "check", "--dir", dir.to_str().unwrap()], "");
+        let (_, err) = text(&o);
+        assert_eq!(o.status.code(), Some(2), "editing {what} went unnoticed");
+        assert!(err.contains("halfplane/n016.txt") && err.contains(message), "{what}: {err}");
+    }
+    // Misfiled: a correct entry under another size's name.
+    let dir = temporary_atlas("misfiled");
+    std::fs::write(dir.join("halfplane/n017.txt"), &original).unwrap();
+    let o = jaggies(&["atlas", "check", "--dir", dir.to_str().unwrap()], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("belongs in halfplane/n016.txt"), "{}", text(&o).1);
+}
+
+#[test]
+fn best_piped_into_discrepancy_prints_the_atlas_value() {
+    let best = jaggies(&["best", "-n", "16"], "");
+    let (entry, err) = text(&best);
+    assert_eq!(best.status.code(), Some(0), "{err}");
+    let d = jaggies(&["discrepancy"], &entry);
+    assert_eq!(text(&d).0.trim(), header(&entry, "value"));
+    let json = jaggies(&["discrepancy", "--json"], &entry);
+    let json: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert_eq!(json["exact"], header(&entry, "exact"));
+}
+
+#[test]
+fn the_atlas_in_the_binary_is_the_repository_atlas() {
+    for n in SIZES {
+        let file = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+        let o = jaggies(&["best", "-n", &n.to_string()], "");
+        assert_eq!(text(&o).0, file, "n = {n}: rebuild after changing the atlas");
+    }
+    let o = jaggies(&["best", "-n", "65"], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("no halfplane entry for n = 65"));
+}
+
+#[test]
+fn building_only_ever_lowers_an_entry() {
+    let dir = temporary_atlas("build");
+    let d = dir.to_str().unwrap();
+    let value = |n: usize| -> f64 {
+        header(&std::fs::read_to_string(dir.join(format!("halfplane/n{n:03}.txt"))).unwrap(), "value").parse().unwrap()
+    };
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "2..3,7", "--budget", "300", "--seed", "1"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    assert_eq!(text(&o).0.matches("(new)").count(), 3, "{}", text(&o).0);
+    let first: Vec<f64> = [2, 3, 7].map(value).to_vec();
+    // The same budget and seed again: resumed, nothing searched.
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "2,3,7", "--budget", "300", "--seed", "1"], "");
+    assert_eq!(text(&o).0.matches("already built").count(), 3, "{}", text(&o).0);
+    for seed in ["2", "3"] {
+        let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "2,3,7", "--budget", "300", "--seed", seed], "");
+        assert_eq!(o.status.code(), Some(0));
+        for (k, n) in [2, 3, 7].into_iter().enumerate() {
+            assert!(value(n) <= first[k], "n = {n}: {} after {}", value(n), first[k]);
+        }
+    }
+    let o = jaggies(&["atlas", "check", "--dir", d], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    // The report: one row per entry, with the grid's exact D of that size computed here.
+    let out = dir.join("docs");
+    std::fs::create_dir_all(&out).unwrap();
+    let o = jaggies(&["atlas", "report", "--dir", d, "--out", out.to_str().unwrap(), "--seeds", "2"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let page = std::fs::read_to_string(out.join("atlas.md")).unwrap();
+    for n in [2usize, 3, 7] {
+        let grid = jaggies::discrepancy::brute::discrepancy(
+            &jaggies::sampling::generate(jaggies::sampling::Kind::Grid, n, 0).unwrap(),
+        );
+        let row = page.lines().find(|l| l.starts_with(&format!("| {n} |"))).unwrap_or_else(|| panic!("no row for {n}"));
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        assert_eq!(cells[4], jaggies::text::format_significant(grid.value, 4), "{row}");
+        assert_eq!(cells[2], jaggies::text::format_significant(value(n), 5), "{row}");
+    }
+    assert!(out.join("atlas.png").is_file() && out.join("atlas-c.png").is_file());
+    for bad in ["0", "5..3", "x"] {
+        let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", bad], "");
+        assert_eq!(o.status.code(), Some(2), "--sizes {bad}");
+    }
+}
+
+#[test]
+fn render_with_the_atlas_pattern_uses_the_entry() {
+    let dir = temporary_atlas("render");
+    for n in ["16", "25"] {
+        let out = dir.join(format!("edge-{n}.png"));
+        let o = jaggies(
+            &[
+                "render",
+                "halfplane",
+                "--pattern",
+                "atlas",
+                "--spp",
+                n,
+                "--width",
+                "32",
+                "--height",
+                "16",
+                "--json",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            "",
+        );
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let entry = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n0{n}.txt"))).unwrap();
+        assert_eq!(json["discrepancy"].as_f64().unwrap().to_string(), header(&entry, "value"), "n = {n}");
+    }
+    let o = jaggies(
+        &["render", "halfplane", "--pattern", "atlas", "--spp", "300", "--out", dir.join("x.png").to_str().unwrap()],
+        "",
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("no entry for 300 samples per pixel"));
+}
+
+#[test]
+fn the_json_export_is_the_atlas_exactly() {
+    let o = jaggies(&["atlas", "export", "--format", "json"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let entries = json["entries"].as_array().unwrap();
+    assert_eq!(entries.len(), SIZES.len());
+    for e in entries {
+        let n = e["n"].as_u64().unwrap();
+        let file = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+        assert_eq!(e["exact"], header(&file, "exact"));
+        let points: Vec<String> = e["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                format!(
+                    "{} {}",
+                    jaggies::text::format_coordinate(p[0].as_f64().unwrap()),
+                    jaggies::text::format_coordinate(p[1].as_f64().unwrap())
+                )
+            })
+            .collect();
+        let file_points: Vec<&str> = file.lines().filter(|l| !l.starts_with('#')).collect();
+        assert_eq!(points, file_points, "n = {n}");
+    }
+}
+
+/// The C header compiles, and a program that includes it reads back every set as the atlas's
+/// points rounded to float.
+#[test]
+fn the_c_header_compiles_and_holds_the_sets_as_floats() {
+    let dir = temporary_atlas("c-export");
+    let header_path = dir.join("jaggies_atlas.h");
+    let o = jaggies(&["atlas", "export", "--format", "c", "--out", header_path.to_str().unwrap()], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let program = dir.join("print.c");
+    std::fs::write(
+        &program,
+        "#include <stdio.h>\n#include \"jaggies_atlas.h\"\nint main(void) {\n  for (int k = 0; k < JAGGIES_ATLAS_COUNT; k++)\n    for (int i = 0; i < JAGGIES_ATLAS_SIZES[k]; i++)\n      printf(\"%d %.9g %.9g\\n\", JAGGIES_ATLAS_SIZES[k], JAGGIES_ATLAS_POINTS[JAGGIES_ATLAS_OFFSETS[k] + i][0], JAGGIES_ATLAS_POINTS[JAGGIES_ATLAS_OFFSETS[k] + i][1]);\n  return 0;\n}\n",
+    )
+    .unwrap();
+    let binary = dir.join("print");
+    let cc = std::process::Command::new("cc")
+        .args(["-std=c99", "-Wall", "-Werror", "-o"])
+        .arg(&binary)
+        .arg(&program)
+        .output()
+        .expect("a C compiler (cc)");
+    assert!(cc.status.success(), "{}", String::from_utf8_lossy(&cc.stderr));
+    let printed = String::from_utf8(std::process::Command::new(&binary).output().unwrap().stdout).unwrap();
+    let mut lines = printed.lines();
+    for n in SIZES {
+        let file = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+        for point in file.lines().filter(|l| !l.starts_with('#')) {
+            let (x, y) = point.split_once(' ').unwrap();
+            let line = lines.next().unwrap();
+            let fields: Vec<&str> = line.split(' ').collect();
+            assert_eq!(fields[0], n.to_string());
+            for (field, exact) in [(fields[1], x), (fields[2], y)] {
+                assert_eq!(field.parse::<f32>().unwrap(), exact.parse::<f64>().unwrap() as f32, "n = {n}: {line}");
+            }
+        }
+    }
+    assert!(lines.next().is_none());
+}
+
+#[test]
+fn every_size_up_to_64_has_a_checked_pool_and_render_draws_from_it() {
+    for n in 1..=64 {
+        let path = repository_atlas().join(format!("pools/halfplane/n{n:03}.json"));
+        let pool: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        assert!(pool["members"].as_array().unwrap().len() >= 16, "n = {n}");
+    }
+    // (`atlas check` above verifies every member exactly.) A member edited by hand is caught.
+    let dir = temporary_atlas("pool");
+    std::fs::copy(repository_atlas().join("halfplane/n016.txt"), dir.join("halfplane/n016.txt")).unwrap();
+    std::fs::create_dir_all(dir.join("pools/halfplane")).unwrap();
+    let original = std::fs::read_to_string(repository_atlas().join("pools/halfplane/n016.json")).unwrap();
+    let mut pool: serde_json::Value = serde_json::from_str(&original).unwrap();
+    pool["members"][3]["points"][0][0] = serde_json::json!(0.999);
+    std::fs::write(dir.join("pools/halfplane/n016.json"), pool.to_string()).unwrap();
+    let o = jaggies(&["atlas", "check", "--dir", dir.to_str().unwrap()], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("pools/halfplane/n016.json: member 3"), "{}", text(&o).1);
+
+    let out = dir.join("pool.png");
+    let o = jaggies(
+        &[
+            "render",
+            "halfplane",
+            "--pattern",
+            "atlas",
+            "--per-pixel",
+            "pool",
+            "--spp",
+            "16",
+            "--width",
+            "32",
+            "--height",
+            "16",
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    assert!(out.is_file());
+}

@@ -1,0 +1,282 @@
+//! The atlas: the best known sample set for each size and measure, as checked data.
+//!
+//! # Design note
+//!
+//! *What.* An atlas entry is one sample set of `n` points with what it claims: its value under a
+//! measure, exactly (`p/q`) for the exact measures, and how it was found (the method, the budget,
+//! the seed and the command that reproduces it). Nobody publishes half-plane-optimal sets, so
+//! the claims are only worth the check: [`Entry::verify`] recomputes the value from the points and
+//! refuses any difference, bit for bit and rational for rational.
+//!
+//! *Format.* An entry is a text file in the sample-set format ([`crate::text`]): a header of
+//! `# key: value` comment lines, then one point per line, so that every tool that reads sample
+//! sets reads an entry as it is (`jaggies discrepancy atlas/halfplane/n016.txt`). The keys are
+//! `jaggies-atlas` (the format's version, 1), `n`, `measure`, `value` (the correctly rounded
+//! double, shortest text), `exact` (exact measures only), `method`, `budget`, `seed` and
+//! `command`. Unknown keys are refused, so a misspelt key is not a silent default.
+//!
+//! *Replacement.* An entry is replaced only by a strictly better one ([`Entry::improves_on`]),
+//! compared exactly for the exact measures, so rebuilding the atlas can only lower it.
+
+use crate::measures::{Measure, Measured};
+use crate::predicates::Point;
+use crate::text::{format_coordinate, parse_points};
+use crate::{Error, SampleSet};
+use std::fmt;
+
+/// The format's version, the value of the `jaggies-atlas` key.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// One atlas entry: a set and what it claims.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    /// The measure the set was chosen by.
+    pub measure: Measure,
+    /// Its value under the measure, correctly rounded (exact measures) or as computed.
+    pub value: f64,
+    /// The exact value `p/q`, for the exact measures (`halfplane`, `star`).
+    pub exact: Option<String>,
+    /// How it was found, in words.
+    pub method: String,
+    /// What was spent, in words (`300000 evaluations`).
+    pub budget: String,
+    /// The seed of the search.
+    pub seed: u64,
+    /// The command that reproduces it.
+    pub command: String,
+    /// The points.
+    pub points: Vec<Point>,
+}
+
+/// What is wrong with an entry: its text, or a claim its points do not bear out.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct EntryError {
+    /// The 1-based line, when the mistake is on one.
+    pub line: Option<usize>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for EntryError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "line {line}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+impl std::error::Error for EntryError {}
+
+fn at(line: usize, message: impl Into<String>) -> EntryError {
+    EntryError { line: Some(line), message: message.into() }
+}
+
+/// The value of `measured` and its exact text, when the measure is exact.
+fn value_and_exact(measured: &Measured) -> (f64, Option<String>) {
+    match measured {
+        Measured::HalfPlane(d) => (d.value, Some(d.exact().to_string())),
+        Measured::Star(s) => (s.value, Some(s.exact().to_string())),
+        Measured::Smooth { value, .. } => (*value, None),
+    }
+}
+
+impl Entry {
+    /// An entry for `points` with its value computed here (the only way a claim is made).
+    pub fn new(
+        points: Vec<Point>,
+        measure: Measure,
+        method: impl Into<String>,
+        budget: impl Into<String>,
+        seed: u64,
+        command: impl Into<String>,
+    ) -> Result<Entry, Error> {
+        let set = SampleSet::new(points)?;
+        let measured = crate::measure(&set, measure, &Default::default(), &crate::Quiet)?;
+        let (value, exact) = value_and_exact(&measured);
+        Ok(Entry {
+            measure,
+            value,
+            exact,
+            method: method.into(),
+            budget: budget.into(),
+            seed,
+            command: command.into(),
+            points: set.into_points(),
+        })
+    }
+
+    /// Points in the entry.
+    pub fn n(&self) -> usize {
+        self.points.len()
+    }
+
+    /// The entry as text: the header, then the points.
+    ///
+    /// ```
+    /// use jaggies::atlas::Entry;
+    /// use jaggies::{measures::Measure, Point};
+    ///
+    /// let grid = vec![Point::new(0.25, 0.25), Point::new(0.25, 0.75), Point::new(0.75, 0.25), Point::new(0.75, 0.75)];
+    /// let entry = Entry::new(grid, Measure::HalfPlane, "the 2 × 2 grid", "none", 0, "jaggies sample grid -n 4").unwrap();
+    /// let text = entry.to_text();
+    /// assert!(text.contains("# exact: 1/4\n"));
+    /// let back = Entry::parse(&text).unwrap();
+    /// assert_eq!(back, entry);
+    /// back.verify().unwrap();
+    /// ```
+    pub fn to_text(&self) -> String {
+        let mut text = format!(
+            "# jaggies-atlas: {FORMAT_VERSION}\n# n: {}\n# measure: {}\n# value: {}\n",
+            self.n(),
+            self.measure,
+            format_coordinate(self.value)
+        );
+        if let Some(exact) = &self.exact {
+            text.push_str(&format!("# exact: {exact}\n"));
+        }
+        for (key, value) in [("method", &self.method), ("budget", &self.budget)] {
+            text.push_str(&format!("# {key}: {}\n", one_line(value)));
+        }
+        text.push_str(&format!("# seed: {}\n# command: {}\n", self.seed, one_line(&self.command)));
+        for p in &self.points {
+            text.push_str(&format!("{} {}\n", format_coordinate(p.x), format_coordinate(p.y)));
+        }
+        text
+    }
+
+    /// Reads an entry: the header's keys (each once, none unknown), then the points. The claims
+    /// are not checked here: that is [`Entry::verify`].
+    pub fn parse(text: &str) -> Result<Entry, EntryError> {
+        let set = parse_points(text).map_err(|e| EntryError { line: e.line, message: e.message })?;
+        let mut fields: Vec<(&str, &str, usize)> = Vec::new();
+        for (index, line) in text.lines().enumerate() {
+            let Some(comment) = line.trim_start().strip_prefix('#') else { continue };
+            let Some((key, value)) = comment.split_once(':') else { continue };
+            let key = key.trim();
+            if !key.chars().all(|c| c.is_ascii_lowercase() || c == '-') || key.is_empty() {
+                continue; // a comment in words, not a header line
+            }
+            if fields.iter().any(|(k, _, _)| *k == key) {
+                return Err(at(index + 1, format!("the key '{key}' is given twice")));
+            }
+            fields.push((key, value.trim(), index + 1));
+        }
+        const KEYS: [&str; 9] =
+            ["jaggies-atlas", "n", "measure", "value", "exact", "method", "budget", "seed", "command"];
+        if let Some((key, _, line)) = fields.iter().find(|(k, _, _)| !KEYS.contains(k)) {
+            return Err(at(*line, format!("unknown key '{key}' (expected one of: {})", KEYS.join(", "))));
+        }
+        let get = |key: &str| fields.iter().find(|(k, _, _)| *k == key).map(|&(_, v, line)| (v, line));
+        let need =
+            |key: &str| get(key).ok_or_else(|| EntryError { line: None, message: format!("no '{key}' in the header") });
+        let (version, line) = need("jaggies-atlas")?;
+        if version != FORMAT_VERSION.to_string() {
+            return Err(at(line, format!("format version {version}; this build reads version {FORMAT_VERSION}")));
+        }
+        let (n, line) = need("n")?;
+        let n: usize = n.parse().map_err(|_| at(line, format!("n: '{n}' is not a count")))?;
+        if n != set.len() {
+            return Err(at(line, format!("n: the header says {n} points, the entry has {}", set.len())));
+        }
+        let (measure, line) = need("measure")?;
+        let measure: Measure = measure.parse().map_err(|e| at(line, format!("measure: {e}")))?;
+        let (value, line) = need("value")?;
+        let value: f64 = value.parse().map_err(|_| at(line, format!("value: '{value}' is not a number")))?;
+        let exact = get("exact").map(|(v, _)| v.to_string());
+        if measure.is_exact() != exact.is_some() {
+            return Err(EntryError {
+                line: None,
+                message: if measure.is_exact() {
+                    format!("no 'exact' in the header: {measure} is an exact measure")
+                } else {
+                    format!("an 'exact' value for {measure}, which has none")
+                },
+            });
+        }
+        let (seed, line) = need("seed")?;
+        let seed: u64 = seed.parse().map_err(|_| at(line, format!("seed: '{seed}' is not a seed")))?;
+        Ok(Entry {
+            measure,
+            value,
+            exact,
+            method: need("method")?.0.to_string(),
+            budget: need("budget")?.0.to_string(),
+            seed,
+            command: need("command")?.0.to_string(),
+            points: set.into_points(),
+        })
+    }
+
+    /// Recomputes the value from the points and checks every claim: the same double, bit for bit,
+    /// and for the exact measures the same rational. Returns the fresh result.
+    pub fn verify(&self) -> Result<Measured, EntryError> {
+        let set = SampleSet::new(self.points.clone()).map_err(|e| EntryError { line: None, message: e.to_string() })?;
+        let measured = crate::measure(&set, self.measure, &Default::default(), &crate::Quiet)
+            .map_err(|e| EntryError { line: None, message: e.to_string() })?;
+        let (value, exact) = value_and_exact(&measured);
+        if exact != self.exact {
+            return Err(EntryError {
+                line: None,
+                message: format!(
+                    "the exact {} is {}, not the {} the header claims",
+                    self.measure,
+                    exact.unwrap_or_default(),
+                    self.exact.clone().unwrap_or_default()
+                ),
+            });
+        }
+        if value.to_bits() != self.value.to_bits() {
+            return Err(EntryError {
+                line: None,
+                message: format!(
+                    "the {} is {}, not the {} the header claims",
+                    self.measure,
+                    format_coordinate(value),
+                    format_coordinate(self.value)
+                ),
+            });
+        }
+        Ok(measured)
+    }
+
+    /// Whether this entry is strictly better than `other` (same measure and size): a smaller value,
+    /// compared exactly for the exact measures.
+    pub fn improves_on(&self, other: &Entry) -> bool {
+        debug_assert_eq!((self.measure, self.n()), (other.measure, other.n()));
+        if let (Some(a), Some(b)) = (&self.exact, &other.exact) {
+            if let (Some((p, q)), Some((r, s))) = (parse_ratio(a), parse_ratio(b)) {
+                return p * s < r * q; // p/q < r/s, with q, s > 0
+            }
+        }
+        self.value < other.value
+    }
+}
+
+/// A `p/q` as an exact rational: its numerator and its positive denominator.
+fn parse_ratio(text: &str) -> Option<(num_bigint::BigInt, num_bigint::BigInt)> {
+    let (p, q) = text.split_once('/')?;
+    let (p, q): (num_bigint::BigInt, num_bigint::BigInt) = (p.trim().parse().ok()?, q.trim().parse().ok()?);
+    (q > num_bigint::BigInt::from(0)).then_some((p, q))
+}
+
+fn one_line(text: &str) -> String {
+    text.replace(['\n', '\r'], " ")
+}
+
+/// The entry's file name inside an atlas directory: `halfplane/n016.txt`.
+pub fn file_name(measure: Measure, n: usize) -> String {
+    format!("{measure}/n{n:03}.txt")
+}
+
+/// Symmetry `s` (0..8) of the square applied to `p`: a transposition (`s & 4`) then mirrors
+/// `x ↦ 1 − x` (`s & 1`) and `y ↦ 1 − y` (`s & 2`). The half-plane discrepancy is invariant under
+/// all eight, up to the rounding of `1 − x` (exact for coordinates of at least ½, within half an
+/// ulp otherwise): a mirrored set is evaluated afresh, never assumed equal.
+pub fn symmetry(s: u8, p: Point) -> Point {
+    let flip = |v: f64| 1.0 - v;
+    let (x, y) = if s & 4 != 0 { (p.y, p.x) } else { (p.x, p.y) };
+    let x = if s & 1 != 0 { flip(x) } else { x };
+    let y = if s & 2 != 0 { flip(y) } else { y };
+    Point::new(x, y)
+}
