@@ -22,7 +22,7 @@ pub enum Command {
     /// The atlas for a renderer: a C/C++ header of float tables, JSON, or a numpy array.
     Export(ExportArgs),
     /// Pools for per-pixel use: for each size, distinct sets within 5% of the entry (its 8
-    /// symmetries and those of independent optimisations), in pools/<measure>/nNNN.json.
+    /// symmetries and those of independent optimisations), in pools/MEASURE/nNNN.json.
     Pool(PoolArgs),
 }
 
