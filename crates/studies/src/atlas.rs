@@ -172,7 +172,9 @@ pub struct Budget {
 
 impl Budget {
     fn method(&self) -> String {
-        format!("best of {START_CANDIDATES} cmj, then optimize (simulated annealing, 4 chains)")
+        // What `Optimize` does for the measure: annealing for the exact ones, descent otherwise.
+        let optimiser = if self.measure.is_smooth() { "projected Adam descent" } else { "simulated annealing, 4 chains" };
+        format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser})")
     }
 
     fn spent(&self) -> String {
@@ -309,7 +311,7 @@ impl Report {
     }
 
     /// The page: what the atlas is, how to use and check it, and the table.
-    pub fn markdown(&self, command: &str) -> String {
+    pub fn markdown(&self, command: &str, stem: &str) -> String {
         use std::fmt::Write;
         let mut md = String::new();
         let _ = writeln!(md, "# The atlas: the best known {} sets\n", self.measure);
@@ -332,10 +334,11 @@ impl Report {
         } else {
             let _ = writeln!(md, "Not below every generator's mean, or above the grid, at n = {failures:?}.\n");
         }
-        let _ = writeln!(md, "![D against n](atlas.png)\n\n![c = D·n^(3/4) against n](atlas-c.png)\n");
+        let _ = writeln!(md, "![D against n]({stem}.png)\n\n![c = D·n^(3/4) against n]({stem}-c.png)\n");
         let names: Vec<String> =
             COMPARED.iter().map(|k| if k.is_random() { format!("{k} (mean)") } else { k.name().to_string() }).collect();
-        let _ = writeln!(md, "| n | atlas | c = D·n^(3/4) | {} | method |", names.join(" | "));
+        let exponent = if self.measure == Measure::HalfPlane { "c = D·n^(3/4)" } else { "D·n^(3/4)" };
+        let _ = writeln!(md, "| n | atlas | {exponent} | {} | method |", names.join(" | "));
         let _ = writeln!(md, "|---:|---:|---:|{}---|", "---:|".repeat(COMPARED.len()));
         for r in &self.rows {
             let values: Vec<String> = r.generators.iter().map(|&v| jaggies::text::format_significant(v, 4)).collect();

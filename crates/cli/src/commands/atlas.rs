@@ -78,7 +78,7 @@ pub struct ReportArgs {
     /// The atlas directory.
     #[arg(long, default_value = "atlas")]
     pub dir: PathBuf,
-    /// Directory for atlas.md, atlas.png and atlas-c.png.
+    /// Directory for atlas.md, atlas.png and atlas-c.png (atlas-MEASURE.md, ... for other measures).
     #[arg(long, default_value = "docs")]
     pub out: PathBuf,
     /// Seeds per randomised generator.
@@ -254,7 +254,13 @@ pub fn best(args: &BestArgs) -> Result<()> {
 
 fn report(args: &ReportArgs) -> Result<()> {
     use jaggies_studies::figures::painter::Format;
-    let (md, png, png_c) = (args.out.join("atlas.md"), args.out.join("atlas.png"), args.out.join("atlas-c.png"));
+    // docs/atlas.md for the half-plane measure, docs/atlas-star.md (and so on) for the others.
+    let stem = match args.measure {
+        Measure::HalfPlane => "atlas".to_string(),
+        m => format!("atlas-{m}"),
+    };
+    let (md, png, png_c) =
+        (args.out.join(format!("{stem}.md")), args.out.join(format!("{stem}.png")), args.out.join(format!("{stem}-c.png")));
     let files = [OutputFile::prepare(&md)?, OutputFile::prepare(&png)?, OutputFile::prepare(&png_c)?];
     let units = SIZES.len() as u64 * (1 + (studies_atlas::COMPARED.len() as u64 - 1) * args.seeds.max(1));
     let bar = progress::bar(units, "comparing the atlas with the generators");
@@ -271,7 +277,7 @@ fn report(args: &ReportArgs) -> Result<()> {
         args.measure
     );
     let [md_file, png_file, png_c_file] = files;
-    md_file.write(report.markdown(&command).as_bytes())?;
+    md_file.write(report.markdown(&command, &stem).as_bytes())?;
     png_file.write(&report.plot(Format::Png, false))?;
     png_c_file.write(&report.plot(Format::Png, true))?;
     let failures = report.failures();
