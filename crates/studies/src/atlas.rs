@@ -173,7 +173,8 @@ pub struct Budget {
 impl Budget {
     fn method(&self) -> String {
         // What `Optimize` does for the measure: annealing for the exact ones, descent otherwise.
-        let optimiser = if self.measure.is_smooth() { "projected Adam descent" } else { "simulated annealing, 4 chains" };
+        let optimiser =
+            if self.measure.is_smooth() { "projected Adam descent" } else { "simulated annealing, 4 chains" };
         format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser})")
     }
 

@@ -259,8 +259,11 @@ fn report(args: &ReportArgs) -> Result<()> {
         Measure::HalfPlane => "atlas".to_string(),
         m => format!("atlas-{m}"),
     };
-    let (md, png, png_c) =
-        (args.out.join(format!("{stem}.md")), args.out.join(format!("{stem}.png")), args.out.join(format!("{stem}-c.png")));
+    let (md, png, png_c) = (
+        args.out.join(format!("{stem}.md")),
+        args.out.join(format!("{stem}.png")),
+        args.out.join(format!("{stem}-c.png")),
+    );
     let files = [OutputFile::prepare(&md)?, OutputFile::prepare(&png)?, OutputFile::prepare(&png_c)?];
     let units = SIZES.len() as u64 * (1 + (studies_atlas::COMPARED.len() as u64 - 1) * args.seeds.max(1));
     let bar = progress::bar(units, "comparing the atlas with the generators");
