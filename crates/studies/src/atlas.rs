@@ -336,6 +336,7 @@ impl Report {
             let _ = writeln!(md, "Not below every generator's mean, or above the grid, at n = {failures:?}.\n");
         }
         let _ = writeln!(md, "![D against n]({stem}.png)\n\n![c = D·n^(3/4) against n]({stem}-c.png)\n");
+        let _ = writeln!(md, "Every entry, with its n and value:\n\n![the atlas's sets]({stem}-sets.png)\n");
         let names: Vec<String> =
             COMPARED.iter().map(|k| if k.is_random() { format!("{k} (mean)") } else { k.name().to_string() }).collect();
         let exponent = if self.measure == Measure::HalfPlane { "c = D·n^(3/4)" } else { "D·n^(3/4)" };
@@ -355,6 +356,39 @@ impl Report {
             );
         }
         md
+    }
+
+    /// Every entry's set drawn small, ten to a row, each with its n and value: a contact sheet.
+    pub fn thumbnails(&self) -> Vec<u8> {
+        use crate::figures::canvas::{Canvas, Rgb};
+        let (columns, cell, side, label) = (10usize, 132.0, 112.0, 22.0);
+        let rows = self.rows.len().div_ceil(columns);
+        let mut canvas = Canvas::new(columns * cell as usize + 10, rows * (cell + label) as usize + 10, Rgb::WHITE);
+        for (k, r) in self.rows.iter().enumerate() {
+            let (x0, y0) = (10.0 + (k % columns) as f64 * cell, 10.0 + (k / columns) as f64 * (cell + label));
+            canvas.fill_rect(x0, y0, side, side, Rgb::hex("#f4f4f4"));
+            for (a, b) in [
+                ((0.0, 0.0), (side, 0.0)),
+                ((side, 0.0), (side, side)),
+                ((side, side), (0.0, side)),
+                ((0.0, side), (0.0, 0.0)),
+            ] {
+                canvas.line((x0 + a.0, y0 + a.1), (x0 + b.0, y0 + b.1), 1.0, Rgb::GREY);
+            }
+            let radius = if r.n > 100 {
+                1.3
+            } else if r.n > 30 {
+                1.8
+            } else {
+                2.6
+            };
+            for p in &r.entry.points {
+                canvas.disc((x0 + p.x * side, y0 + (1.0 - p.y) * side), radius, Rgb::BLACK);
+            }
+            let text = format!("{} {}", r.n, jaggies::text::format_significant(r.entry.value, 3));
+            canvas.text(x0 as i64, (y0 + side + 5.0) as i64, 1, Rgb::BLACK, &text);
+        }
+        canvas.to_png()
     }
 
     /// D (or, with `normalised`, `c = D·n^(3/4)`) against n, log-log: the atlas and the generators.

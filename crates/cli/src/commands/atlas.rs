@@ -78,7 +78,8 @@ pub struct ReportArgs {
     /// The atlas directory.
     #[arg(long, default_value = "atlas")]
     pub dir: PathBuf,
-    /// Directory for atlas.md, atlas.png and atlas-c.png (atlas-MEASURE.md, ... for other measures).
+    /// Directory for atlas.md, atlas.png, atlas-c.png and atlas-sets.png (atlas-MEASURE.md, ... for
+    /// other measures).
     #[arg(long, default_value = "docs")]
     pub out: PathBuf,
     /// Seeds per randomised generator.
@@ -259,12 +260,18 @@ fn report(args: &ReportArgs) -> Result<()> {
         Measure::HalfPlane => "atlas".to_string(),
         m => format!("atlas-{m}"),
     };
-    let (md, png, png_c) = (
+    let (md, png, png_c, sets) = (
         args.out.join(format!("{stem}.md")),
         args.out.join(format!("{stem}.png")),
         args.out.join(format!("{stem}-c.png")),
+        args.out.join(format!("{stem}-sets.png")),
     );
-    let files = [OutputFile::prepare(&md)?, OutputFile::prepare(&png)?, OutputFile::prepare(&png_c)?];
+    let files = [
+        OutputFile::prepare(&md)?,
+        OutputFile::prepare(&png)?,
+        OutputFile::prepare(&png_c)?,
+        OutputFile::prepare(&sets)?,
+    ];
     let units = SIZES.len() as u64 * (1 + (studies_atlas::COMPARED.len() as u64 - 1) * args.seeds.max(1));
     let bar = progress::bar(units, "comparing the atlas with the generators");
     let report = studies_atlas::report(&args.dir, args.measure, args.seeds, &bar)?;
@@ -279,10 +286,11 @@ fn report(args: &ReportArgs) -> Result<()> {
         args.seeds,
         args.measure
     );
-    let [md_file, png_file, png_c_file] = files;
+    let [md_file, png_file, png_c_file, sets_file] = files;
     md_file.write(report.markdown(&command, &stem).as_bytes())?;
     png_file.write(&report.plot(Format::Png, false))?;
     png_c_file.write(&report.plot(Format::Png, true))?;
+    sets_file.write(&report.thumbnails())?;
     let failures = report.failures();
     print(&format!(
         "{}: {} entries; {}\n",
