@@ -292,6 +292,17 @@ def test_a_bad_import_shows_the_command_lines_error_and_the_page_goes_on(page, t
     assert float(value) == cli["discrepancy"] and exact == f"exact {cli['exact']}"
 
 
+def test_the_atlas_generator_loads_the_best_known_set(page, tmp_path):
+    Select(page.find_element(By.ID, "measure")).select_by_value("halfplane")
+    generate(page, "atlas", 16, 0)
+    entry = (ROOT / "atlas" / "halfplane" / "n016.txt").read_text()
+    value = next(line.split(": ", 1)[1] for line in entry.splitlines() if line.startswith("# value: "))
+    shown, _ = shown_value(page)
+    assert shown == value
+    cli = cli_discrepancy(exported(page), tmp_path, "atlas16.txt")
+    assert repr(cli["discrepancy"]) == value
+
+
 def test_teaching_mode_steps_through_the_zone_walks(page, server):
     generate(page, "jittered", 9, 2)
     page.find_element(By.ID, "teaching").click()

@@ -764,12 +764,22 @@ async function importText(text, name) {
 
 function setupToolbar(info) {
   for (const kind of info.kinds) $("kind").add(new Option(kind, kind, kind === "jittered", kind === "jittered"));
+  $("kind").add(new Option("atlas (best known)", "atlas"));
   for (const m of info.measures) $("measure").add(new Option(m, m));
   $("measure").value = state.measure;
   $("generate").addEventListener("click", async () => {
     try {
-      const answer = await api("/api/generate", { kind: $("kind").value, n: Number($("n").value), seed: Number($("seed").value) });
-      status(`${$("kind").value}, n = ${$("n").value}, seed ${$("seed").value}`);
+      const n = Number($("n").value);
+      if ($("kind").value === "atlas") {
+        // The measure's best known set, from the atlas built into the server.
+        const measure = state.measure;
+        const answer = await api("/api/best", { n, measure });
+        status(`the atlas's best known ${measure} set of ${n} points: ${answer.value} (${answer.method}, ${answer.budget})`);
+        setPoints(answer.points);
+        return;
+      }
+      const answer = await api("/api/generate", { kind: $("kind").value, n, seed: Number($("seed").value) });
+      status(`${$("kind").value}, n = ${n}, seed ${$("seed").value}`);
       setPoints(answer.points);
     } catch (e) {
       status(e.message, true);

@@ -5,6 +5,7 @@
 //! | `GET /api/info` | | generators, measures, [`crate::LIMITS`] |
 //! | `POST /api/generate` | `kind`, `n`, `seed` | `points` |
 //! | `POST /api/parse` | `text`, `name` | `points` (the text format; errors `name:line: message`) |
+//! | `POST /api/best` | `n`, `measure` | the atlas's best known set: `points`, `value`, `exact`, `method` |
 //! | `POST /api/discrepancy` | `points`, `measure` | `measured`, and `halfplane` with its witness's polygon, chord and dual vertex |
 //! | `POST /api/arrangement` | `points` | dual `lines`, `vertices` with levels |
 //! | `POST /api/construction` | `points` | per inserted line, the edges its zone walk visited |
@@ -48,6 +49,7 @@ pub fn routes(state: State) -> Router {
         .route("/api/info", get(info))
         .route("/api/generate", post(generate))
         .route("/api/parse", post(parse))
+        .route("/api/best", post(best))
         .route("/api/discrepancy", post(discrepancy))
         .route("/api/arrangement", post(arrangement))
         .route("/api/construction", post(construction))
@@ -126,6 +128,35 @@ async fn generate(Body(request): Body<GenerateRequest>) -> Result<Json<Value>, A
     }
     let set = blocking(move || Ok(generate_set(kind, request.n, request.seed)?)).await?;
     Ok(Json(json!({ "points": points_json(set.points()) })))
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BestRequest {
+    n: usize,
+    #[serde(default)]
+    measure: Option<String>,
+}
+
+/// The atlas's entry (the copy built into the binary), as `jaggies best` prints it.
+async fn best(Body(request): Body<BestRequest>) -> Result<Json<Value>, ApiError> {
+    let measure = measure_of(request.measure.as_deref())?;
+    let entry = jaggies_studies::atlas::embedded(measure, request.n)
+        .ok_or_else(|| {
+            bad_request(format!(
+                "n: the atlas has no {measure} entry for n = {} (its sizes: 1 to 64, 81, 100, 128, 144, 196, 256)",
+                request.n
+            ))
+        })?
+        .map_err(|e| internal(format!("internal error: the built-in atlas entry: {e}")))?;
+    Ok(Json(json!({
+        "points": points_json(&entry.points),
+        "measure": measure.name(),
+        "value": entry.value,
+        "exact": entry.exact,
+        "method": entry.method,
+        "budget": entry.budget,
+    })))
 }
 
 #[derive(Deserialize)]

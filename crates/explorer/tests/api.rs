@@ -609,3 +609,21 @@ async fn the_server_survives_a_burst_of_a_thousand_malformed_requests() {
     assert_eq!(status_of(&answer), 200, "{answer}");
     assert_eq!(json_body(&answer)["halfplane"]["exact"], "95/512");
 }
+
+#[tokio::test]
+async fn best_is_the_atlas_file() {
+    for (measure, n) in [("halfplane", 16usize), ("halfplane", 256), ("star", 9), ("random-edge", 64)] {
+        let answer = ok("/api/best", &json!({ "n": n, "measure": measure })).await;
+        let path = format!("{}/../../atlas/{measure}/n{n:03}.txt", env!("CARGO_MANIFEST_DIR"));
+        let file = jaggies::atlas::Entry::parse(&std::fs::read_to_string(path).unwrap()).unwrap();
+        assert_eq!(points_of(&answer["points"]), file.points, "{measure} {n}");
+        assert_eq!(answer["value"].as_f64().unwrap(), file.value);
+        // And the value is the exact discrepancy of those points, computed here.
+        let set = SampleSet::new(file.points.clone()).unwrap();
+        let m: Measure = measure.parse().unwrap();
+        assert_eq!(jaggies::measure(&set, m, &Options::default(), &Quiet).unwrap().value(), file.value);
+    }
+    let (status, answer) = post("/api/best", &json!({ "n": 65 })).await;
+    assert_eq!(status, StatusCode::BAD_REQUEST);
+    assert!(answer["error"].as_str().unwrap().starts_with("n: the atlas has no halfplane entry for n = 65"));
+}
