@@ -126,13 +126,42 @@ pub struct BestOf {
 impl BestOf {
     /// Draws and evaluates the candidates, reporting each to `progress`.
     pub fn run(&self, progress: &dyn Progress) -> Result<Found, Error> {
+        let best = self.best_in(0..self.candidates, progress)?;
+        let found = self.candidate(best.k)?;
+        debug_assert_eq!(found.value(), best.value);
+        Ok(found)
+    }
+
+    /// The best of candidates `range` (a part of `0..candidates`): its index and value, ties to the
+    /// smallest index. The best of the parts' bests (by value, then index) is the best of all, so
+    /// a search split over machines ends as one run does ([`BestOf::candidate`]).
+    ///
+    /// ```
+    /// use jaggies::sampling::Kind;
+    /// use jaggies::{progress::Quiet, search::BestOf};
+    ///
+    /// let search = BestOf { kind: Kind::Jittered, n: 9, candidates: 60, seed: 4, threads: None, measure: Default::default() };
+    /// let parts = [0..17, 17..40, 40..60].map(|r| search.best_in(r, &Quiet).unwrap());
+    /// let best = parts.iter().min_by(|a, b| a.value.total_cmp(&b.value).then(a.k.cmp(&b.k))).unwrap();
+    /// assert_eq!(search.candidate(best.k).unwrap(), search.run(&Quiet).unwrap());
+    /// ```
+    pub fn best_in(&self, range: std::ops::Range<usize>, progress: &dyn Progress) -> Result<Candidate, Error> {
         check_points(self.n)?;
         if self.candidates == 0 {
             return Err(Error::InvalidArgument { name: "candidates", message: "at least one candidate".into() });
         }
+        if range.is_empty() || range.end > self.candidates {
+            return Err(Error::InvalidArgument {
+                name: "range",
+                message: format!(
+                    "{}..{}: a non-empty part of the {} candidates",
+                    range.start, range.end, self.candidates
+                ),
+            });
+        }
         let (kind, n, seed, measure) = (self.kind, self.n, self.seed, self.measure);
         let best = crate::parallel::with_threads(self.threads, || {
-            (0..self.candidates)
+            range
                 .into_par_iter()
                 .map_init(
                     || (Scorer::new(measure), Vec::new()),
@@ -150,10 +179,30 @@ impl BestOf {
                     |a, b| Ok(if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a }),
                 )
         })??;
-        let found = Found::of(generate_points(kind, n, candidate_seed(seed, best.1)), measure, self.candidates);
-        debug_assert_eq!(found.value(), best.0);
-        Ok(found)
+        Ok(Candidate { k: best.1, value: best.0 })
     }
+
+    /// Candidate `k`'s set with its results, measured afresh, as the search's result (its
+    /// `evaluations` are the search's `candidates`).
+    pub fn candidate(&self, k: usize) -> Result<Found, Error> {
+        check_points(self.n)?;
+        if k >= self.candidates {
+            return Err(Error::InvalidArgument {
+                name: "k",
+                message: format!("candidate {k} of a search of {} candidates", self.candidates),
+            });
+        }
+        Ok(Found::of(generate_points(self.kind, self.n, candidate_seed(self.seed, k)), self.measure, self.candidates))
+    }
+}
+
+/// A candidate of a [`BestOf`] search: its index and its value under the search's measure.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Candidate {
+    /// Its index, `0..candidates`.
+    pub k: usize,
+    /// Its value.
+    pub value: f64,
 }
 
 /// The seed of candidate `k` of a search with `seed`.

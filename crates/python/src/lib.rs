@@ -690,6 +690,47 @@ fn search<'py>(
     Ok((points, found_result(found, start.elapsed().as_secs_f64())))
 }
 
+/// The best of candidates `start..end` of a search: `(k, value)` (a task of a split search).
+#[pyfunction]
+#[pyo3(signature = (kind, n, candidates, seed, start, end, workers, measure="halfplane"))]
+#[allow(clippy::too_many_arguments)]
+fn search_range(
+    py: Python<'_>,
+    kind: &str,
+    n: usize,
+    candidates: usize,
+    seed: u64,
+    start: usize,
+    end: usize,
+    workers: Option<i64>,
+    measure: &str,
+) -> PyResult<(usize, f64)> {
+    let measure = parse_measure(measure)?;
+    let search = BestOf { kind: parse_kind(kind)?, n, candidates, seed, threads: threads(workers)?, measure };
+    let best = run(py, true, None, |p| search.best_in(start..end, p))?;
+    Ok((best.k, best.value))
+}
+
+/// Candidate `k` of a search, as the search's result: `(points, result)`.
+#[pyfunction]
+#[pyo3(signature = (kind, n, candidates, seed, k, measure="halfplane"))]
+fn search_candidate<'py>(
+    py: Python<'py>,
+    kind: &str,
+    n: usize,
+    candidates: usize,
+    seed: u64,
+    k: usize,
+    measure: &str,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
+    let measure = parse_measure(measure)?;
+    let search = BestOf { kind: parse_kind(kind)?, n, candidates, seed, threads: None, measure };
+    let start = Instant::now();
+    let found = search.candidate(k).map_err(python_error)?;
+    let points = points_array(py, &found.points);
+    Ok((points, found_result(found, start.elapsed().as_secs_f64())))
+}
+
 /// Simulated annealing on the exact discrepancy from `start`: `(points, result)`.
 #[pyfunction]
 #[pyo3(signature = (start, evaluations, seed, workers, progress, measure="halfplane"))]
@@ -969,6 +1010,8 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(strata, m)?,
         wrap_pyfunction!(candidate_seed_py, m)?,
         wrap_pyfunction!(search, m)?,
+        wrap_pyfunction!(search_range, m)?,
+        wrap_pyfunction!(search_candidate, m)?,
         wrap_pyfunction!(spectrum, m)?,
         wrap_pyfunction!(centres, m)?,
         wrap_pyfunction!(read_text, m)?,

@@ -151,3 +151,24 @@ def test_the_shell_entry_point_reads_the_text_format_and_reports_bad_files(cli, 
     assert done.returncode == 2 == code
     # The same message, naming the file and the line.
     assert done.stderr.strip().removeprefix("jaggies.distributed: ") == err.strip().removeprefix("jaggies: ")
+
+
+@pytest.mark.parametrize("tasks", [1, 3, 7])
+def test_a_search_split_over_the_cluster_is_the_single_search(client, tasks):
+    from jaggies import distributed as jd
+
+    for kind, n, candidates, seed, measure in [("jittered", 16, 200, 3, "halfplane"), ("cmj", 9, 61, 8, "star")]:
+        points, result = jd.search(kind, n, candidates, seed=seed, measure=measure, client=client, tasks=tasks)
+        local_points, local = jaggies.search(kind, n, candidates, seed=seed, measure=measure)
+        assert np.array_equal(points, local_points)
+        assert result.value == local.value and result.evaluations == candidates
+        assert result.to_dict()["witness"] == local.to_dict()["witness"]
+
+
+def test_a_bad_search_is_refused_before_anything_is_submitted(client):
+    from jaggies import distributed as jd
+
+    with pytest.raises(ValueError, match="unknown pattern 'grdi'"):
+        jd.search("grdi", 16, 10, client=client)
+    with pytest.raises(ValueError, match="candidates: at least one candidate"):
+        jd.search("jittered", 16, 0, client=client)

@@ -98,6 +98,19 @@ def search(
     progress: Optional[Callable[[int], Any]],
     measure: str = "halfplane",
 ) -> Tuple[npt.NDArray[np.float64], Result]: ...
+def search_range(
+    kind: str,
+    n: int,
+    candidates: int,
+    seed: int,
+    start: int,
+    end: int,
+    workers: Optional[int],
+    measure: str = "halfplane",
+) -> Tuple[int, float]: ...
+def search_candidate(
+    kind: str, n: int, candidates: int, seed: int, k: int, measure: str = "halfplane"
+) -> Tuple[npt.NDArray[np.float64], Result]: ...
 def optimize(
     start: Any,
     evaluations: int,

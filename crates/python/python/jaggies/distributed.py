@@ -3,7 +3,9 @@
 The angular sweep splits by centres (the distinct points): each task sweeps a range of centres
 and returns a *partial* (the lines that may attain the maximum), and the merge finishes as one
 run would, so the value and the witness are the same bit for bit however the work was split
-(``jaggies::discrepancy::partial``).
+(``jaggies::discrepancy::partial``). A best-of-K search splits by candidates: each task returns
+the best of its range (index and value), and the best of those is the single run's choice
+(``jaggies::search::BestOf::best_in``).
 
 >>> from jaggies import distributed          # doctest: +SKIP
 >>> distributed.discrepancy(points, tasks=8) # a LocalCluster on this machine  # doctest: +SKIP
@@ -31,7 +33,7 @@ try:
 except ImportError as e:  # dask is an optional dependency
     raise ImportError("jaggies.distributed needs dask.distributed: pip install 'dask[distributed]'") from e
 
-__all__ = ["centre_ranges", "discrepancy", "partial_task"]
+__all__ = ["centre_ranges", "discrepancy", "partial_task", "search", "search_task"]
 
 
 def centre_ranges(centres: int, tasks: int) -> List[Tuple[int, int]]:
@@ -45,6 +47,11 @@ def centre_ranges(centres: int, tasks: int) -> List[Tuple[int, int]]:
 def partial_task(points: np.ndarray, start: int, end: int) -> str:
     """One task: the partial sweep of centres ``start..end`` (JSON text), on the worker's threads."""
     return _jaggies.partial(points, start, end, -1, None)
+
+
+def search_task(kind: str, n: int, candidates: int, seed: int, measure: str, start: int, end: int) -> Tuple[int, float]:
+    """One task of a split search: the best of candidates ``start..end`` as ``(k, value)``."""
+    return _jaggies.search_range(kind, n, candidates, seed, start, end, -1, measure)
 
 
 @contextlib.contextmanager
@@ -97,6 +104,39 @@ def discrepancy(sample: Any, *, client: Optional[Client] = None, tasks: Optional
             if bar is not None:
                 bar.close()
     return _jaggies.merge(points, partials, time.perf_counter() - started)
+
+
+def search(
+    kind: str,
+    n: int,
+    candidates: int,
+    *,
+    seed: int = 0,
+    measure: str = "halfplane",
+    client: Optional[Client] = None,
+    tasks: Optional[int] = None,
+) -> Tuple[np.ndarray, Result]:
+    """The best of ``candidates`` sets of ``kind`` (as :func:`jaggies.search` with an integer
+    ``seed``), one task per range of candidates; the same set and result bit for bit.
+
+    The arguments are checked here, before anything is submitted. Interrupting cancels the tasks.
+    """
+    # One candidate's evaluation checks kind, n, seed and measure with the library's messages.
+    if candidates < 1:
+        raise ValueError(f"candidates: at least one candidate, got {candidates}")
+    _jaggies.search_range(kind, n, candidates, seed, 0, 1, 1, measure)
+    with _client(client) as c:
+        if tasks is None:
+            tasks = 4 * max(1, len(c.scheduler_info().get("workers", {})))
+        ranges = [(a, b) for a, b in centre_ranges(candidates, tasks) if b > a]
+        futures = [c.submit(search_task, kind, n, candidates, seed, measure, a, b, pure=False) for a, b in ranges]
+        try:
+            bests = [future.result() for future in as_completed(futures)]
+        except BaseException:
+            c.cancel(futures)
+            raise
+    k, _ = min(bests, key=lambda best: (best[1], best[0]))
+    return _jaggies.search_candidate(kind, n, candidates, seed, k, measure)
 
 
 def main(argv: Optional[List[str]] = None) -> int:
