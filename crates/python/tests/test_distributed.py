@@ -97,6 +97,11 @@ def test_a_killed_worker_does_not_change_the_result(client):
 def test_bad_input_is_refused_before_anything_is_submitted(client):
     from jaggies import distributed as jd
 
+    # The earlier tests' keys are released asynchronously (a fresh clone's run once counted 15 of
+    # them going away during this test): start from a settled cluster.
+    deadline = time.monotonic() + 30
+    while client.who_has() and time.monotonic() < deadline:
+        time.sleep(0.05)
     before = len(client.who_has())
     with pytest.raises(ValueError, match="sample: point 2: y = 3 is outside the pixel"):
         jd.discrepancy([[0.5, 0.5], [0.5, 3.0]], client=client)
