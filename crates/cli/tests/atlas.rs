@@ -27,21 +27,7 @@ fn temporary_atlas(name: &str) -> PathBuf {
     dir
 }
 
-const SIZES: [usize; 70] = {
-    let mut sizes = [0usize; 70];
-    let mut k = 0;
-    while k < 64 {
-        sizes[k] = k + 1;
-        k += 1;
-    }
-    let more = [81, 100, 128, 144, 196, 256];
-    let mut j = 0;
-    while j < 6 {
-        sizes[64 + j] = more[j];
-        j += 1;
-    }
-    sizes
-};
+use jaggies_studies::atlas::SIZES;
 
 #[test]
 fn every_entry_of_the_repository_atlas_is_exactly_what_it_claims() {

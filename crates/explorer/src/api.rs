@@ -381,10 +381,7 @@ async fn render(Body(request): Body<RenderRequest>) -> Result<Json<Value>, ApiEr
     let set = sample_set(&request.points, LIMITS.render)?;
     let answer = blocking(move || {
         let (width, height) = RENDER_SIZE;
-        let theta = request.angle.to_radians();
-        let (a, b) = (theta.cos(), -theta.sin());
-        let edge = Edge { a, b, c: a * width as f64 / 2.0 + b * height as f64 / 2.0 };
-        let scene = Scene::halfplane(edge);
+        let scene = Scene::halfplane(Edge::through_centre(width, height, request.angle));
         let settings = Settings { width, height, patterns: PixelPatterns::Same(set.points().to_vec()), threads: None };
         let image = render_image(&scene, &settings, &Quiet)?;
         let reference = analytic(&scene, width, height).ok_or_else(|| internal("internal error: no exact image"))?;

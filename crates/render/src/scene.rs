@@ -79,7 +79,12 @@ pub struct Edge {
 impl Edge {
     /// The default: through the centre of a `width × height` image, 10 degrees from vertical.
     pub fn default_for(width: usize, height: usize) -> Edge {
-        let angle = 10f64.to_radians();
+        Edge::through_centre(width, height, 10.0)
+    }
+
+    /// The edge through the centre of a `width × height` image, `degrees` from vertical.
+    pub fn through_centre(width: usize, height: usize, degrees: f64) -> Edge {
+        let angle = degrees.to_radians();
         // Direction (sin, cos) along the edge; normal (cos, −sin).
         let (a, b) = (angle.cos(), -angle.sin());
         Edge { a, b, c: a * width as f64 / 2.0 + b * height as f64 / 2.0 }

@@ -186,16 +186,8 @@ impl Budget {
 /// Builds the entry for `n`: skipped if the entry in `dir` came from the same method, budget and
 /// seed (so a rerun resumes), else searched and compared with it.
 pub fn build(dir: &Path, n: usize, budget: &Budget, progress: &dyn Progress) -> Result<Built, Error> {
-    let existing = match read(dir, budget.measure, n) {
-        Some(Ok(entry)) => Some(entry),
-        Some(Err(e)) => {
-            return Err(Error::InvalidArgument {
-                name: "atlas",
-                message: format!("{}: {e}", dir.join(file_name(budget.measure, n)).display()),
-            })
-        }
-        None => None,
-    };
+    // An entry that is not what it claims is refused, not compared with.
+    let existing = verified(read(dir, budget.measure, n), budget.measure, n)?;
     if let Some(entry) = &existing {
         if entry.method.contains(&budget.method()) && entry.budget == budget.spent() && entry.seed == budget.seed {
             return Ok(Built::Skipped { entry: entry.clone() });
@@ -270,16 +262,8 @@ pub struct Report {
 /// generators over `seeds` seeds; each generator set is one unit of `progress`.
 pub fn report(dir: &Path, measure: Measure, seeds: u64, progress: &dyn Progress) -> Result<Report, Error> {
     let mut rows = Vec::new();
-    for n in SIZES {
-        let Some(entry) = read(dir, measure, n) else { continue };
-        let entry = entry.map_err(|e| Error::InvalidArgument {
-            name: "atlas",
-            message: format!("{}: {e}", file_name(measure, n)),
-        })?;
-        entry.verify().map_err(|e| Error::InvalidArgument {
-            name: "atlas",
-            message: format!("{}: {e}", file_name(measure, n)),
-        })?;
+    for entry in entries(Some(dir), measure)? {
+        let n = entry.n();
         let mut generators = Vec::new();
         for kind in COMPARED {
             let runs = if kind.is_random() { seeds.max(1) } else { 1 };
@@ -430,16 +414,19 @@ pub fn entries(dir: Option<&Path>, measure: Measure) -> Result<Vec<Entry>, Error
             Some(dir) => read(dir, measure, n),
             None => embedded(measure, n),
         };
-        let Some(entry) = found else { continue };
-        let fail = |e: EntryError| Error::InvalidArgument {
-            name: "atlas",
-            message: format!("{}: {e}", file_name(measure, n)),
-        };
-        let entry = entry.map_err(fail)?;
-        entry.verify().map_err(fail)?;
-        out.push(entry);
+        out.extend(verified(found, measure, n)?);
     }
     Ok(out)
+}
+
+/// The entry found (or not) for `measure` and `n`, verified; the errors name its file.
+fn verified(found: Option<Result<Entry, EntryError>>, measure: Measure, n: usize) -> Result<Option<Entry>, Error> {
+    let Some(entry) = found else { return Ok(None) };
+    let fail =
+        |e: EntryError| Error::InvalidArgument { name: "atlas", message: format!("{}: {e}", file_name(measure, n)) };
+    let entry = entry.map_err(fail)?;
+    entry.verify().map_err(fail)?;
+    Ok(Some(entry))
 }
 
 /// The entries as a C/C++ header of `float` tables, the way renderers ship sample tables (pbrt-v4's
@@ -597,13 +584,8 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
         for s in 0..8u8 {
             let mirrored: Vec<jaggies::Point> = points.iter().map(|&p| jaggies::atlas::symmetry(s, p)).collect();
             let (m, _) = member(mirrored, budget.measure, format!("symmetry {s} of {what}"))?;
-            let mut sorted = m.points.clone();
-            sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
-            let duplicate = members.iter().any(|o| {
-                let mut other = o.points.clone();
-                other.sort_by(|a, b| a.partial_cmp(b).unwrap());
-                other == sorted
-            });
+            let sorted = in_order(&m.points);
+            let duplicate = members.iter().any(|o| in_order(&o.points) == sorted);
             if !duplicate && m.value <= limit {
                 members.push(m);
             }
@@ -682,14 +664,20 @@ pub fn check_pool(pool: &Pool, best: &Entry) -> Result<(), String> {
                 m.origin, fresh.value, best.value
             ));
         }
-        let mut sorted = m.points.clone();
-        sorted.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let sorted = in_order(&m.points);
         if seen.contains(&sorted) {
             return Err(format!("member {k} ({}) repeats another member", m.origin));
         }
         seen.push(sorted);
     }
     Ok(())
+}
+
+/// A set's points in lexicographic order: equal for two orderings of the same set.
+fn in_order(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut sorted = points.to_vec();
+    sorted.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    sorted
 }
 
 /// The embedded pool of `measure` and `n`, if there is one.
