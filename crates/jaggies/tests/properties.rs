@@ -175,3 +175,35 @@ fn near_ties_of_the_pencil_keys_agree_with_brute_bit_for_bit() {
         }
     }
 }
+
+/// The angular sweep works through its order in chunks of 2,048 entries and counts without loading
+/// weights when there are no duplicates: past 2,048 distinct points, collinear groups straddle the
+/// chunks' ends. Grids (groups of up to 48 points), a duplicated grid (weights two) and random
+/// points with some on the pixel's edges, each against the arrangement, an independent exact method,
+/// and the Evaluator (the sequential sweep).
+#[test]
+fn angular_agrees_with_the_arrangement_past_one_chunk_of_the_order() {
+    let grid = |k: usize| -> Vec<Point> {
+        (0..k * k).map(|i| Point::new((i % k) as f64 / k as f64 + 0.5 / k as f64, (i / k) as f64 / k as f64)).collect()
+    };
+    let mut rng = Rng::new(2048);
+    let mut edges: Vec<Point> = (0..2200).map(|_| Point::new(rng.unit(), rng.unit())).collect();
+    for (k, p) in edges.iter_mut().enumerate().take(80) {
+        *p = match k % 4 {
+            0 => Point::new(0.0, p.y),
+            1 => Point::new(1.0, p.y),
+            2 => Point::new(p.x, 0.0),
+            _ => Point::new(p.x, 1.0),
+        };
+    }
+    let doubled: Vec<Point> = grid(46).into_iter().flat_map(|p| [p, p]).collect();
+    let mut evaluator = Evaluator::new();
+    for (name, points) in
+        [("48×48 grid", grid(48)), ("46×46 grid, every point twice", doubled), ("random with edges", edges)]
+    {
+        let s = set(&points);
+        let reference = by(&s, Algorithm::Arrangement);
+        assert_eq!(by(&s, Algorithm::Angular), reference, "{name}: angular");
+        assert_eq!(evaluator.evaluate(&s), reference, "{name}: evaluator");
+    }
+}

@@ -104,29 +104,42 @@ pub fn discrepancy_with_progress(set: &SampleSet, progress: &dyn Progress) -> Re
     let d = distinct(set);
     let fractions = fractions(d.n);
     let weights = weights_with_partners(&d);
-    let regular = coordinates_are_regular(&d.points);
     if d.len() < PARALLEL_MIN_POINTS {
         let result = discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
         return if progress.advance(d.n as u64) { Ok(result) } else { Err(Cancelled) };
     }
-    // Each rayon split sweeps a contiguous range of centres with one running best (which makes the
-    // pruning stronger); the contenders of all splits are merged, and the exact maximum and its
-    // tie-break do not depend on the splitting.
-    (0..d.len())
+    Ok(sweep_centres(&d, &weights, &fractions, 0..d.len(), progress)?.finish(&d))
+}
+
+/// Sweeps the centres `range` (indices of distinct points) on the current rayon pool, reporting
+/// each to `progress`: the running best of their lines, for [`Best::finish`] or a partial result.
+///
+/// Each rayon split sweeps a contiguous range of centres with one running best (which makes the
+/// pruning stronger); the contenders of all splits are merged, and the exact maximum and its
+/// tie-break do not depend on the splitting ([`Best::finish`] decides exactly among every line
+/// within a margin of the float maximum).
+pub(crate) fn sweep_centres<'f>(
+    d: &Distinct,
+    weights: &[u32],
+    fractions: &'f [f64],
+    range: std::ops::Range<usize>,
+    progress: &dyn Progress,
+) -> Result<Best<'f>, Cancelled> {
+    let regular = coordinates_are_regular(&d.points);
+    range
         .into_par_iter()
         .try_fold(
-            || (Scratch::default(), Best::new(&fractions)),
+            || (Scratch::default(), Best::new(fractions)),
             |(mut scratch, mut best), i| {
                 if !progress.advance(d.weights[i] as u64) {
                     return Err(Cancelled);
                 }
-                sweep(&d, &weights, i, regular, &mut scratch, &mut best);
+                sweep(d, weights, i, regular, &mut scratch, &mut best);
                 Ok((scratch, best))
             },
         )
         .map(|r| r.map(|(_, best)| best))
-        .try_reduce(|| Best::new(&fractions), |a, b| Ok(a.merge(b)))
-        .map(|best| best.finish(&d))
+        .try_reduce(|| Best::new(fractions), |a, b| Ok(a.merge(b)))
 }
 
 /// Sequential, with caller-provided buffers (`weights` from [`weights_with_partners`]): the inner
@@ -229,8 +242,8 @@ impl Pencil<'_> {
 }
 
 /// A counting sort of entries by key (then index) on the key's top bits, into about one bucket per
-/// entry, for the sweeps' `O(m)` ordering. The caller writes the entries into `unsorted`, counting
-/// them per bucket (`counts[bucket + 1]`) as it goes; [`BucketSort::finish`] scatters them into
+/// entry, for the sweeps' `O(m)` ordering. The caller writes the entries into `unsorted` and counts
+/// them per bucket (`counts[bucket + 1]`); [`BucketSort::finish`] scatters them into
 /// `order`, then one branch-free compare-exchange pass and one insertion pass fix the buckets holding
 /// several entries. When many keys share a bucket (lattices, collinear points) the insertion pass
 /// exceeds its budget and a comparison sort takes over.
@@ -272,12 +285,15 @@ impl BucketSort {
             *slot += 1;
         }
         // Most buckets hold one or two entries, the two in random order: one compare-exchange pass
-        // puts those right without the mispredictions of an insertion sort.
+        // puts those right without the mispredictions of an insertion sort. The larger of each pair
+        // is carried in a register, not stored and reloaded: that store-to-load chain was the cost.
+        let mut carried = order[0];
         for k in 1..m {
-            let (a, b) = (order[k - 1], order[k]);
-            order[k - 1] = a.min(b);
-            order[k] = a.max(b);
+            let next = order[k];
+            order[k - 1] = carried.min(next);
+            carried = carried.max(next);
         }
+        order[m - 1] = carried;
         let budget = 4 * m;
         let mut moves = 0;
         for k in 1..m {
@@ -328,21 +344,22 @@ fn make_exact(pencil: &Pencil, order: &mut [u64]) {
     if all_certain {
         return;
     }
-    let mut start = 0;
-    while start < len {
+    // Find the runs by searching for unmarked entries, not by walking every group: for generic
+    // points a few pairs in a hundred thousand are uncertain, and a walk would cost a second pass.
+    let mut from = 0;
+    while let Some(offset) = order[from..].iter().position(|&e| !group_ends(e)) {
+        let start = from + offset;
         let mut end = start + 1;
         while !group_ends(order[end - 1]) {
             end += 1;
         }
-        if end - start > 1 {
-            let run = &mut order[start..end];
-            for e in run.iter_mut() {
-                *e &= !GROUP_ENDS;
-            }
-            pencil.sort_exactly(run);
-            run[run.len() - 1] |= GROUP_ENDS;
+        let run = &mut order[start..end];
+        for e in run.iter_mut() {
+            *e &= !GROUP_ENDS;
         }
-        start = end;
+        pencil.sort_exactly(run);
+        run[run.len() - 1] |= GROUP_ENDS;
+        from = end;
     }
 }
 
@@ -440,88 +457,141 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
         (pencil_key(centre, q, half) as u64) << 32 | after << 31 | j as u64
     };
     let entries = m - 1 + pencil.partners.len();
-    let buckets = BucketSort::new(entries, bucket_counts);
     // Every slot of these buffers is written before it is read: grow them, never clear them.
     grow(unsorted, entries);
     grow(order, entries);
-    grow(candidates, entries);
-    let mut put = |slot: usize, e: u64| {
-        unsorted[slot] = e;
-        bucket_counts[buckets.bucket(e) + 1] += 1;
-    };
-    for (j, &q) in d.points[..i].iter().enumerate() {
-        put(j, entry(j, q, Sign::Negative));
+    grow(candidates, entries.min(CHUNK + 1));
+    // The keys first, then the bucket counts: apart, the key loops have no scattered store and
+    // the compiler runs them two lanes at a time.
+    let (before, rest) = unsorted[..entries].split_at_mut(i);
+    let (after, partner_slots) = rest.split_at_mut(m - 1 - i);
+    for (j, (slot, &q)) in before.iter_mut().zip(&d.points[..i]).enumerate() {
+        *slot = entry(j, q, Sign::Negative);
     }
-    for (j, &q) in d.points.iter().enumerate().skip(i + 1) {
-        put(j - 1, entry(j, q, Sign::Positive));
+    for (j, (slot, &q)) in after.iter_mut().zip(&d.points[i + 1..]).enumerate() {
+        *slot = entry(i + 1 + j, q, Sign::Positive);
+    }
+    for (k, (slot, &b)) in partner_slots.iter_mut().zip(pencil.partners).enumerate() {
+        *slot = entry(m + k, b, pencil_half(centre, b));
     }
     let mut left: u32 = weights[i + 1..m].iter().sum();
-    for (k, &b) in pencil.partners.iter().enumerate() {
-        put(m - 1 + k, entry(m + k, b, pencil_half(centre, b)));
-    }
+    let unit_weights = d.n as usize == m;
     let order = &mut order[..entries];
+    let buckets = BucketSort::new(entries, bucket_counts);
+    for &e in &unsorted[..entries] {
+        bucket_counts[buckets.bucket(e) + 1] += 1;
+    }
     buckets.finish(&unsorted[..entries], bucket_counts, order);
     make_exact(&pencil, order);
 
-    // Pass 1: cut the order into groups and collect the lines to evaluate. Almost every group is a
-    // single point, after or before the centre at random: that case is counted without branches.
-    let mut count = 0;
+    // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
+    let mut evaluator = Evaluation {
+        pencil: &pencil,
+        interior: centre.x > 0.0 && centre.x < 1.0 && centre.y > 0.0 && centre.y < 1.0,
+        regular,
+        pruning: !*no_pruning,
+        corners: CornerEvents::new(centre),
+        last_area: None,
+        lipschitz: area_lipschitz(centre),
+    };
+
+    // Pass 1 cuts the order into groups and collects the lines to evaluate; pass 2 evaluates them.
+    // They alternate over chunks of the order, so that the candidates stay in the first-level cache
+    // rather than making a round trip through memory at large `m`. Almost every group is a single
+    // point, after or before the centre at random: that case is counted without branches.
     let mut k = 0;
     while k < order.len() {
-        let entry = order[k];
-        // k always starts a group: a group of one entry ends where it starts.
-        if group_ends(entry) {
-            let weight = weights[index_of(entry)];
-            let mask = after_mask(entry);
-            let (after, before) = (weight & mask, weight & !mask);
+        let chunk_end = (k + CHUNK).min(order.len());
+        let mut count = 0;
+        while k < chunk_end {
+            let entry = order[k];
+            // k always starts a group: a group of one entry ends where it starts.
+            if group_ends(entry) {
+                // Without duplicates every sample weighs one and every partner nothing: no load,
+                // which at large `m` is a miss in the weights.
+                let j = index_of(entry);
+                let weight = if unit_weights { (j < m) as u32 } else { weights[j] };
+                let mask = after_mask(entry);
+                let (after, before) = (weight & mask, weight & !mask);
+                let left_of_line = left - after;
+                candidates[count] = Candidate { entry, left: left_of_line, on: centre_weight + after };
+                // Evaluated here if the point is after the centre, or if it is a partner (weight 0).
+                count += (before == 0) as usize;
+                left = left_of_line + before;
+                k += 1;
+                continue;
+            }
+            // A group of several entries (collinear points, or partners on a sample line); it may
+            // run past the chunk's end, which is only a hint.
+            let (mut after, mut before) = (0u32, 0u32);
+            let mut representative = entry;
+            let mut has_sample = false;
+            let mut e = k;
+            loop {
+                let entry = order[e];
+                let j = index_of(entry);
+                let mask = after_mask(entry);
+                after += weights[j] & mask;
+                before += weights[j] & !mask;
+                if j < m && !has_sample {
+                    has_sample = true;
+                    representative = entry;
+                }
+                e += 1;
+                if e == order.len() || group_ends(entry) || pencil.cmp_exact(entry, order[e]) == Ordering::Less {
+                    break;
+                }
+            }
             let left_of_line = left - after;
-            candidates[count] = Candidate { entry, left: left_of_line, on: centre_weight + after };
-            // Evaluated here if the point is after the centre, or if it is a partner (weight 0).
-            count += (before == 0) as usize;
+            // A sample line is evaluated from its lexicographically smallest point; a line of
+            // partners only is a single-point candidate of the centre.
+            candidates[count] = Candidate { entry: representative, left: left_of_line, on: centre_weight + after };
+            count += (before == 0 || !has_sample) as usize;
             left = left_of_line + before;
-            k += 1;
-            continue;
+            k = e;
         }
-        // A group of several entries (collinear points, or partners on a sample line).
-        let (mut after, mut before) = (0u32, 0u32);
-        let mut representative = entry;
-        let mut has_sample = false;
-        let mut e = k;
-        loop {
-            let entry = order[e];
-            let j = index_of(entry);
-            let mask = after_mask(entry);
-            after += weights[j] & mask;
-            before += weights[j] & !mask;
-            if j < m && !has_sample {
-                has_sample = true;
-                representative = entry;
-            }
-            e += 1;
-            if e == order.len() || group_ends(entry) || pencil.cmp_exact(entry, order[e]) == Ordering::Less {
-                break;
-            }
+        for c in &candidates[..count] {
+            evaluator.evaluate(c, best);
         }
-        let left_of_line = left - after;
-        // A sample line is evaluated from its lexicographically smallest point; a line of partners
-        // only is a single-point candidate of the centre.
-        candidates[count] = Candidate { entry: representative, left: left_of_line, on: centre_weight + after };
-        count += (before == 0 || !has_sample) as usize;
-        left = left_of_line + before;
-        k = e;
     }
+}
 
-    // Pass 2: evaluate.
-    // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
-    let interior = centre.x > 0.0 && centre.x < 1.0 && centre.y > 0.0 && centre.y < 1.0;
-    let corners = CornerEvents::new(centre);
-    // The last area constructed at this centre and its line's key, for pruning.
-    let mut last_area: Option<(f64, u32)> = None;
-    let lipschitz = area_lipschitz(centre);
+/// Entries of the order per chunk of [`sweep`]'s two passes: 2¹¹ candidates are 32 KB.
+const CHUNK: usize = 2048;
 
-    for c in &candidates[..count] {
+/// Pass 2 of [`sweep`]: the state of one centre's evaluations.
+struct Evaluation<'a> {
+    pencil: &'a Pencil<'a>,
+    /// The centre is strictly inside the pixel: the chord formula and pruning apply.
+    interior: bool,
+    /// [`coordinates_are_regular`] of the set: when false, the chord formula is not used.
+    regular: bool,
+    pruning: bool,
+    corners: CornerEvents,
+    /// The last area constructed at this centre and its line's key, for pruning.
+    last_area: Option<(f64, u32)>,
+    lipschitz: f64,
+}
+
+impl Evaluation<'_> {
+    #[inline]
+    fn evaluate(&mut self, c: &Candidate, best: &mut Best) {
+        let key = key_of(c.entry);
+        // Decided from the key and the counts alone: a pruned line never touches its point, which at
+        // large `m` is a cache miss.
+        let prunable = self.interior
+            && self.pruning
+            && self.last_area.is_some_and(|(area, last_key)| {
+                let reach = area_reach(key.abs_diff(last_key), self.lipschitz);
+                best.cannot_improve(c.left, c.on, area - reach, area + reach)
+            });
+        if prunable {
+            return;
+        }
+        let m = self.pencil.d.len();
+        let centre = self.pencil.centre;
         let j = index_of(c.entry);
-        let q = pencil.point(c.entry);
+        let q = self.pencil.point(c.entry);
         // The line runs from the centre towards the lexicographically later point.
         let (from, to, kinds) = if j < m {
             (centre, q, [Through::Sample, Through::Sample])
@@ -530,30 +600,22 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
         } else {
             (q, centre, [Through::Boundary, Through::Sample])
         };
-        if !interior {
+        if !self.interior {
             best.offer(from, to, kinds, c.left, c.on);
-            continue;
+            return;
         }
-        let key = key_of(c.entry);
-        let prunable = !*no_pruning
-            && last_area.is_some_and(|(area, last_key)| {
-                let reach = area_reach(key.abs_diff(last_key), lipschitz);
-                best.cannot_improve(c.left, c.on, area - reach, area + reach)
-            });
-        if !prunable {
-            // Directed towards the later point: its direction is the folded one, `u.0 ≥ 0`.
-            let u = (to.x - from.x, to.y - from.y);
-            let area = if regular {
-                let (forward, backward) = corners.exits(q, half_of(c.entry), key);
-                area_left_of_chord(centre, u, forward, backward)
-            } else {
-                // A set with coordinates within 2^-900 of zero: the general clipping, which has no
-                // quotient to overflow.
-                area_left_of(from, to)
-            };
-            best.offer_with_area(from, to, kinds, c.left, c.on, area);
-            last_area = Some((area, key));
-        }
+        // Directed towards the later point: its direction is the folded one, `u.0 ≥ 0`.
+        let u = (to.x - from.x, to.y - from.y);
+        let area = if self.regular {
+            let (forward, backward) = self.corners.exits(q, half_of(c.entry), key);
+            area_left_of_chord(centre, u, forward, backward)
+        } else {
+            // A set with coordinates within 2^-900 of zero: the general clipping, which has no
+            // quotient to overflow.
+            area_left_of(from, to)
+        };
+        best.offer_with_area(from, to, kinds, c.left, c.on, area);
+        self.last_area = Some((area, key));
     }
 }
 

@@ -23,15 +23,13 @@
 //! *Complexity.* A partial over `k` centres: `O(k·n log n)` time, `O(n)` memory; a merge: linear in
 //! the contenders (usually a handful).
 
-use super::angular::{fill_weights_with_partners, sweep, Scratch};
+use super::angular::{fill_weights_with_partners, sweep_centres};
 use super::{fractions, Best, Contender, Discrepancy, Through};
-use crate::construct::fast::coordinates_are_regular;
 use crate::error::Error;
 use crate::predicates::Point;
 use crate::progress::Progress;
 use crate::sample_set::{Distinct, SampleSet};
 use crate::sampling::rng::hash;
-use rayon::prelude::*;
 use std::ops::Range;
 
 /// A line kept by a partial evaluation: its two exact points, what they are, its counts, and the
@@ -119,22 +117,7 @@ pub fn partial(set: &SampleSet, range: Range<usize>, progress: &dyn Progress) ->
     let fractions = fractions(d.n);
     let mut weights = Vec::new();
     fill_weights_with_partners(&d, &mut weights);
-    let regular = coordinates_are_regular(&d.points);
-    let best = range
-        .clone()
-        .into_par_iter()
-        .try_fold(
-            || (Scratch::default(), Best::new(&fractions)),
-            |(mut scratch, mut best), i| {
-                if !progress.advance(d.weights[i] as u64) {
-                    return Err(Error::Cancelled);
-                }
-                sweep(&d, &weights, i, regular, &mut scratch, &mut best);
-                Ok((scratch, best))
-            },
-        )
-        .map(|r| r.map(|(_, best)| best))
-        .try_reduce(|| Best::new(&fractions), |a, b| Ok(a.merge(b)))?;
+    let best = sweep_centres(&d, &weights, &fractions, range.clone(), progress).map_err(|_| Error::Cancelled)?;
     let (largest, non_finite, contenders) = best.into_parts();
     let lines = contenders
         .into_iter()
