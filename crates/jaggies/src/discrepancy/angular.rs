@@ -61,17 +61,14 @@ const PARALLEL_MIN_POINTS: usize = 96;
 
 /// Bit of an entry set when the point is lexicographically after the centre.
 const AFTER_CENTRE: u64 = 1 << 31;
-/// Bit of an entry set, once the order is exact, when the next entry is certainly in a later
-/// direction (a group ends here).
-const GROUP_ENDS: u64 = 1 << 30;
 /// The low bits: the point's index.
-const INDEX: u64 = GROUP_ENDS - 1;
+const INDEX: u64 = (1 << 30) - 1;
 
 /// Per-thread buffers, reused across centres.
 #[derive(Default)]
 pub(crate) struct Scratch {
-    /// The other points and the centre's partners, as `key << 32 | after-centre bit << 31 |
-    /// group-ends bit << 30 | index` (indices `m..` are partners): sorting these `u64`s sorts by key.
+    /// The other points and the centre's partners, as `key << 32 | after-centre bit << 31 | index`
+    /// (indices `m..` are partners; bit 30 is clear): sorting these `u64`s sorts by key.
     order: Vec<u64>,
     /// Buffers of the counting sort.
     unsorted: Vec<u64>,
@@ -176,11 +173,6 @@ pub(crate) fn fill_weights_with_partners(d: &Distinct, weights: &mut Vec<u32>) {
 #[inline]
 fn index_of(entry: u64) -> usize {
     (entry & INDEX) as usize
-}
-
-#[inline]
-fn group_ends(entry: u64) -> bool {
-    entry & GROUP_ENDS != 0
 }
 
 #[inline]
@@ -324,43 +316,19 @@ fn certainly_before(a: u64, b: u64) -> bool {
     (b >> 32) >= (a >> 32) + 2
 }
 
-/// Makes a key-sorted order exact and marks where groups end. Consecutive entries whose keys
-/// certify their order get [`GROUP_ENDS`] on the first (one branch-free pass). Where keys are closer
-/// than that, the maximal run of such entries is sorted with the exact comparator, and then only its
-/// last entry is marked: entries of different runs are certified in order by their keys, whatever
-/// their order inside a run, and group ends inside a run are found exactly when the sweep reaches
-/// them. Runs are rare for generic points (and are the collinear groups of lattices).
-fn make_exact(pencil: &Pencil, order: &mut [u64]) {
-    let len = order.len();
-    let mut all_certain = true;
-    for k in 0..len.saturating_sub(1) {
-        let certain = certainly_before(order[k], order[k + 1]);
-        order[k] |= (certain as u64) << 30;
-        all_certain &= certain;
+/// Sorts exactly the uncertain run of a key-sorted order that starts at `start`: the maximal run of
+/// entries whose consecutive keys are too close to certify their order (`certainly_before` fails
+/// between `start` and `start + 1`). Returns where it ends. Entries of different runs are certified
+/// in order by their keys whatever their order inside a run, and after the sort the last entry's key
+/// is still at most the largest of the run, so the pair across the run's end stays certain. Runs are
+/// rare for generic points (and are the collinear groups of lattices).
+fn sort_uncertain_run(pencil: &Pencil, order: &mut [u64], start: usize) -> usize {
+    let mut end = start + 2;
+    while end < order.len() && !certainly_before(order[end - 1], order[end]) {
+        end += 1;
     }
-    if let Some(last) = order.last_mut() {
-        *last |= GROUP_ENDS;
-    }
-    if all_certain {
-        return;
-    }
-    // Find the runs by searching for unmarked entries, not by walking every group: for generic
-    // points a few pairs in a hundred thousand are uncertain, and a walk would cost a second pass.
-    let mut from = 0;
-    while let Some(offset) = order[from..].iter().position(|&e| !group_ends(e)) {
-        let start = from + offset;
-        let mut end = start + 1;
-        while !group_ends(order[end - 1]) {
-            end += 1;
-        }
-        let run = &mut order[start..end];
-        for e in run.iter_mut() {
-            *e &= !GROUP_ENDS;
-        }
-        pencil.sort_exactly(run);
-        run[run.len() - 1] |= GROUP_ENDS;
-        from = end;
-    }
+    pencil.sort_exactly(&mut order[start..end]);
+    end
 }
 
 /// How far the area left of a line through an interior centre can move while the line turns from
@@ -482,7 +450,6 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
         bucket_counts[buckets.bucket(e) + 1] += 1;
     }
     buckets.finish(&unsorted[..entries], bucket_counts, order);
-    make_exact(&pencil, order);
 
     // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
     let mut evaluator = Evaluation {
@@ -499,14 +466,20 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     // They alternate over chunks of the order, so that the candidates stay in the first-level cache
     // rather than making a round trip through memory at large `m`. Almost every group is a single
     // point, after or before the centre at random: that case is counted without branches.
+    //
+    // The key-sorted order is made exact as the pass goes: where consecutive keys certify the
+    // order, a group ends; where they do not, the uncertain run starting there is sorted exactly
+    // (once: `exact_until`) and group ends inside it are decided by the exact comparator.
+    let len = order.len();
+    let mut exact_until = 0;
     let mut k = 0;
-    while k < order.len() {
-        let chunk_end = (k + CHUNK).min(order.len());
+    while k < len {
+        let chunk_end = (k + CHUNK).min(len);
         let mut count = 0;
         while k < chunk_end {
             let entry = order[k];
             // k always starts a group: a group of one entry ends where it starts.
-            if group_ends(entry) {
+            if k + 1 == len || certainly_before(entry, order[k + 1]) {
                 // Without duplicates every sample weighs one and every partner nothing: no load,
                 // which at large `m` is a miss in the weights.
                 let j = index_of(entry);
@@ -521,8 +494,12 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
                 k += 1;
                 continue;
             }
-            // A group of several entries (collinear points, or partners on a sample line); it may
-            // run past the chunk's end, which is only a hint.
+            // A group of several entries (collinear points, or partners on a sample line), or of
+            // one whose key is close to the next; it may run past the chunk's end, only a hint.
+            if k >= exact_until {
+                exact_until = sort_uncertain_run(&pencil, order, k);
+            }
+            let entry = order[k];
             let (mut after, mut before) = (0u32, 0u32);
             let mut representative = entry;
             let mut has_sample = false;
@@ -538,7 +515,10 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
                     representative = entry;
                 }
                 e += 1;
-                if e == order.len() || group_ends(entry) || pencil.cmp_exact(entry, order[e]) == Ordering::Less {
+                if e == len
+                    || certainly_before(entry, order[e])
+                    || pencil.cmp_exact(entry, order[e]) == Ordering::Less
+                {
                     break;
                 }
             }
