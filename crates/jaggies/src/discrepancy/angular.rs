@@ -73,6 +73,7 @@ pub(crate) struct Scratch {
     /// Buffers of the counting sort.
     unsorted: Vec<u64>,
     bucket_counts: Vec<u32>,
+    fine_counts: Vec<u32>,
     /// The lines a sweep evaluates, collected before any is evaluated (see [`sweep`]).
     candidates: Vec<Candidate>,
     /// Construct every area (tests compare this with the pruned sweep).
@@ -233,13 +234,71 @@ impl Pencil<'_> {
     }
 }
 
-/// A counting sort of entries by key (then index) on the key's top bits, into about one bucket per
-/// entry, for the sweeps' `O(m)` ordering. The caller writes the entries into `unsorted` and counts
-/// them per bucket (`counts[bucket + 1]`); [`BucketSort::finish`] scatters them into
-/// `order`, then one branch-free compare-exchange pass and one insertion pass fix the buckets holding
-/// several entries. When many keys share a bucket (lattices, collinear points) the insertion pass
-/// exceeds its budget and a comparison sort takes over.
+/// Sorts the entries in `unsorted` by key (then index), in `O(m)` for spread keys: the sweeps'
+/// ordering. Returns the buffer that holds the result (the other is left as scratch).
+///
+/// Below [`TWO_LEVEL_MIN`] entries, one counting sort on the key's top bits, into about one bucket
+/// per entry ([`BucketSort`]). From there its buffers outgrow the second-level cache and the
+/// scattered stores miss it, so the entries are first distributed by their top [`COARSE_BITS`] bits
+/// (a few hundred output streams, each written sequentially), and each coarse bucket, a few
+/// kilobytes, is then sorted by the same counting sort inside the first-level cache, back into
+/// `unsorted`.
+fn sort_entries<'b>(
+    unsorted: &'b mut [u64],
+    order: &'b mut [u64],
+    counts: &mut Vec<u32>,
+    fine_counts: &mut Vec<u32>,
+) -> &'b mut [u64] {
+    let len = unsorted.len();
+    if len < TWO_LEVEL_MIN {
+        let buckets = BucketSort::new(len, 0, counts);
+        buckets.count(unsorted, counts);
+        buckets.finish(unsorted, counts, order);
+        return order;
+    }
+    let shift = 64 - COARSE_BITS;
+    counts.clear();
+    counts.resize((1 << COARSE_BITS) + 1, 0);
+    for &e in unsorted.iter() {
+        counts[(e >> shift) as usize + 1] += 1;
+    }
+    let mut total = 0;
+    for c in counts.iter_mut() {
+        total += *c;
+        *c = total;
+    }
+    // counts[b] is where bucket b starts; scattering advances it to where b ends, which is where
+    // b + 1 starts: afterwards bucket b is counts[b − 1]..counts[b].
+    for &e in unsorted.iter() {
+        let slot = &mut counts[(e >> shift) as usize];
+        order[*slot as usize] = e;
+        *slot += 1;
+    }
+    let mut start = 0;
+    for &end in &counts[..1 << COARSE_BITS] {
+        let (from, to) = (&order[start..end as usize], &mut unsorted[start..end as usize]);
+        let buckets = BucketSort::new(from.len(), COARSE_BITS, fine_counts);
+        buckets.count(from, fine_counts);
+        buckets.finish(from, fine_counts, to);
+        start = end as usize;
+    }
+    unsorted
+}
+
+/// From this many entries [`sort_entries`] sorts in two levels. Measured at 2¹⁵ entries one level
+/// is faster (its buffers fit the 2 MB second-level cache), at 10⁵ two levels are.
+const TWO_LEVEL_MIN: usize = 1 << 16;
+/// The top bits of the first level of [`sort_entries`]: 256 output streams.
+const COARSE_BITS: u32 = 8;
+
+/// A counting sort on the key's top bits below the `skip` bits that all its entries share, into
+/// about one bucket per entry: [`BucketSort::count`] counts them per bucket (`counts[bucket + 1]`);
+/// [`BucketSort::finish`] scatters them into `order`, then one branch-free compare-exchange pass
+/// and one insertion pass fix the buckets holding several entries. When many keys share a bucket
+/// (lattices, collinear points) the insertion pass exceeds its budget and a comparison sort takes
+/// over.
 struct BucketSort {
+    skip: u32,
     shift: u32,
 }
 
@@ -247,16 +306,24 @@ impl BucketSort {
     /// Below this many entries a comparison sort wins.
     const MIN_ENTRIES: usize = 8;
 
-    fn new(entries: usize, counts: &mut Vec<u32>) -> BucketSort {
+    fn new(entries: usize, skip: u32, counts: &mut Vec<u32>) -> BucketSort {
         let bits = usize::BITS - (entries.max(2) - 1).leading_zeros(); // 2^bits ≥ entries
         counts.clear();
         counts.resize((1 << bits) + 1, 0);
-        BucketSort { shift: 64 - bits }
+        BucketSort { skip, shift: 64 - bits }
     }
 
     #[inline]
     fn bucket(&self, entry: u64) -> usize {
-        (entry >> self.shift) as usize
+        ((entry << self.skip) >> self.shift) as usize
+    }
+
+    fn count(&self, unsorted: &[u64], counts: &mut [u32]) {
+        if unsorted.len() >= BucketSort::MIN_ENTRIES {
+            for &e in unsorted {
+                counts[self.bucket(e) + 1] += 1;
+            }
+        }
     }
 
     fn finish(&self, unsorted: &[u64], counts: &mut [u32], order: &mut [u64]) {
@@ -415,7 +482,7 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     debug_assert_eq!(weights.len(), m + 6, "weights of the points, then zeros for partners");
     let partners = boundary_partners(centre);
     let pencil = Pencil { d, centre, partners: partners.as_slice() };
-    let Scratch { order, unsorted, bucket_counts, candidates, no_pruning, .. } = scratch;
+    let Scratch { order, unsorted, bucket_counts, fine_counts, candidates, no_pruning, .. } = scratch;
 
     // Every other point and every partner, with its key and side; the points after the centre are
     // the ones left of the starting direction. The distinct points are in lexicographic order, so
@@ -444,12 +511,7 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     }
     let mut left: u32 = weights[i + 1..m].iter().sum();
     let unit_weights = d.n as usize == m;
-    let order = &mut order[..entries];
-    let buckets = BucketSort::new(entries, bucket_counts);
-    for &e in &unsorted[..entries] {
-        bucket_counts[buckets.bucket(e) + 1] += 1;
-    }
-    buckets.finish(&unsorted[..entries], bucket_counts, order);
+    let order = sort_entries(&mut unsorted[..entries], &mut order[..entries], bucket_counts, fine_counts);
 
     // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
     let mut evaluator = Evaluation {
@@ -515,9 +577,7 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
                     representative = entry;
                 }
                 e += 1;
-                if e == len
-                    || certainly_before(entry, order[e])
-                    || pencil.cmp_exact(entry, order[e]) == Ordering::Less
+                if e == len || certainly_before(entry, order[e]) || pencil.cmp_exact(entry, order[e]) == Ordering::Less
                 {
                     break;
                 }
@@ -633,6 +693,35 @@ mod tests {
                 .collect(),
         )
         .unwrap()
+    }
+
+    /// Both levels of the counting sort against the standard library's sort: spread keys, keys
+    /// crowded into a few buckets (lattices), equal keys and the extreme keys, on both sides of
+    /// [`TWO_LEVEL_MIN`].
+    #[test]
+    fn sort_entries_sorts_like_the_standard_sort() {
+        let mut rng = crate::sampling::rng::Rng::new(7);
+        let (mut counts, mut fine_counts) = (Vec::new(), Vec::new());
+        for len in [0, 1, 7, 8, 1000, TWO_LEVEL_MIN - 1, TWO_LEVEL_MIN, 200_003] {
+            for kind in 0..4 {
+                let entries: Vec<u64> = (0..len)
+                    .map(|j| {
+                        let key = match kind {
+                            0 => (rng.unit() * 4294967294.0) as u64,
+                            1 => (rng.below(40) << 26) + rng.below(3),
+                            2 => 1 << 31,
+                            _ => [0, 4294967294][j % 2],
+                        };
+                        key << 32 | rng.below(2) << 31 | j as u64
+                    })
+                    .collect();
+                let mut expected = entries.clone();
+                expected.sort_unstable();
+                let (mut unsorted, mut order) = (entries.clone(), vec![0; len]);
+                let sorted = sort_entries(&mut unsorted, &mut order, &mut counts, &mut fine_counts);
+                assert!(sorted == expected.as_slice(), "len {len}, kind {kind}");
+            }
+        }
     }
 
     #[test]
