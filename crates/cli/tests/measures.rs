@@ -72,6 +72,7 @@ fn bad_measures_and_spectra_are_usage_errors() {
         (vec!["study", "--sizes", "0", "--out", dir.to_str().unwrap()], "must be positive"),
         (vec!["study", "--edges", "0", "--out", dir.to_str().unwrap()], "must be positive"),
         (vec!["scaling", "--exponents", "30", "--out", dir.to_str().unwrap()], "exponents from 0 to 24"),
+        (vec!["scaling", "--report-from", "no-such.json", "--out", dir.to_str().unwrap()], "no-such.json: cannot read"),
     ];
     for (args, message) in cases {
         let o = jaggies(&args, GRID_4);
@@ -189,4 +190,37 @@ fn partial_sweeps_merge_to_the_single_run_bit_for_bit() {
     assert!(!out.exists(), "no partial file on an error");
     let not_json = jaggies(&["merge", set, set], "");
     assert!(not_json.status.code() == Some(2) && text(&not_json.stderr).contains("not a partial"));
+}
+
+/// `scaling` writes its report, JSON and plot; `--report-from` writes the same report again from
+/// the JSON without measuring, and names the file and line of a broken one.
+#[test]
+fn scaling_reports_again_from_its_json() {
+    let dir = temp_dir();
+    let (first, second) = (dir.join("first"), dir.join("second"));
+    let o =
+        jaggies(&["scaling", "--exponents", "4,5", "--one-thread-up-to", "4", "--out", first.to_str().unwrap()], "");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let md = std::fs::read_to_string(first.join("scaling.md")).unwrap();
+    assert!(md.contains("## The orientation floor") && md.contains("## Cost model"), "{md}");
+    // n = 32 has no one-thread time: its ns / line and × floor cells are dashes.
+    assert!(
+        md.lines().any(|l| l.starts_with("| random | 32 |") && l.ends_with("| — | — |") && l.contains("| — |")),
+        "{md}"
+    );
+    let json = first.join("scaling.json");
+    let o = jaggies(&["scaling", "--report-from", json.to_str().unwrap(), "--out", second.to_str().unwrap()], "");
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let again = std::fs::read_to_string(second.join("scaling.md")).unwrap();
+    assert_eq!(again.replace("/second ", "/first "), md);
+    assert_eq!(std::fs::read(second.join("scaling.json")).unwrap(), std::fs::read(&json).unwrap());
+    let broken = dir.join("broken.json");
+    std::fs::write(&broken, "{\n  \"exponents\": [4],\n  \"threads\": \"two\"\n}").unwrap();
+    let o = jaggies(&["scaling", "--report-from", broken.to_str().unwrap(), "--out", second.to_str().unwrap()], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("broken.json: not a scaling.json") && text(&o.stderr).contains("line 3"),
+        "{}",
+        text(&o.stderr)
+    );
 }

@@ -237,31 +237,97 @@ pub struct Optimize {
 }
 
 impl Optimize {
-    /// Optimises from `start`, reporting each evaluation to `progress`.
+    /// Optimises from `start`, reporting each evaluation to `progress`: its [`Optimize::chains`]
+    /// run in parallel, then [`Optimize::best_of_chains`].
     pub fn run(&self, start: &SampleSet, progress: &dyn Progress) -> Result<Found, Error> {
+        self.check()?;
+        let chains: Vec<Chain> = crate::parallel::with_threads(self.threads, || {
+            (0..self.chains()).into_par_iter().map(|c| self.chain_of(start, c, progress)).collect::<Result<_, _>>()
+        })??;
+        self.best_of_chains(chains)
+    }
+
+    /// The independent chains of a run: a run can be split by chains over machines (one chain
+    /// per task), each run by [`Optimize::chain`], and [`Optimize::best_of_chains`] gives the
+    /// result of [`Optimize::run`] bit for bit. [`CHAINS`] annealing chains (fewer when there are
+    /// fewer evaluations), or one descent for the smooth measures.
+    ///
+    /// ```
+    /// use jaggies::sampling::{generate, Kind};
+    /// use jaggies::{progress::Quiet, search::Optimize};
+    ///
+    /// let start = generate(Kind::Random, 12, 3).unwrap();
+    /// let optimize = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default() };
+    /// let chains = (0..optimize.chains()).map(|c| optimize.chain(&start, c, &Quiet).unwrap()).collect();
+    /// assert_eq!(optimize.best_of_chains(chains).unwrap(), optimize.run(&start, &Quiet).unwrap());
+    /// ```
+    pub fn chains(&self) -> usize {
+        if self.measure.is_smooth() {
+            1
+        } else {
+            CHAINS.min(self.evaluations)
+        }
+    }
+
+    /// Chain `c` of [`Optimize::chains`] alone, on the current thread, reporting its evaluations
+    /// to `progress`.
+    pub fn chain(&self, start: &SampleSet, c: usize, progress: &dyn Progress) -> Result<Chain, Error> {
+        self.check()?;
+        if c >= self.chains() {
+            return Err(Error::InvalidArgument {
+                name: "chain",
+                message: format!("{c} is not one of the run's chains, 0..{}", self.chains()),
+            });
+        }
+        self.chain_of(start, c, progress)
+    }
+
+    /// The result of a run from all its chains, in order (the first of the best on a tie): what
+    /// [`Optimize::run`] returns.
+    pub fn best_of_chains(&self, chains: Vec<Chain>) -> Result<Found, Error> {
+        self.check()?;
+        if chains.len() != self.chains() {
+            return Err(Error::InvalidArgument {
+                name: "chains",
+                message: format!("{} chains given, the run has {}", chains.len(), self.chains()),
+            });
+        }
+        let spent = chains.iter().map(|c| c.evaluations).sum();
+        let best = chains.into_iter().reduce(|a, b| if b.value < a.value { b } else { a }).expect("at least one chain");
+        Ok(Found::of(best.points, self.measure, spent))
+    }
+
+    fn check(&self) -> Result<(), Error> {
         if self.evaluations == 0 {
             return Err(Error::InvalidArgument { name: "evaluations", message: "at least one evaluation".into() });
         }
-        let start = start.points();
-        let (evaluations, seed, measure) = (self.evaluations, self.seed, self.measure);
-        if measure.is_smooth() {
-            let found =
-                crate::parallel::with_threads(self.threads, || descend(start, evaluations, seed, measure, progress))??;
-            return Ok(found);
-        }
-        let chains = CHAINS.min(evaluations);
-        let budgets: Vec<usize> =
-            (0..chains).map(|c| evaluations / chains + usize::from(c < evaluations % chains)).collect();
-        let results: Vec<(Vec<Point>, f64, usize)> = crate::parallel::with_threads(self.threads, || {
-            (0..chains)
-                .into_par_iter()
-                .map(|c| anneal(start, budgets[c], hash(seed, &[0x0a11ea1, c as u64]), measure, progress))
-                .collect::<Result<Vec<_>, Error>>()
-        })??;
-        let spent = results.iter().map(|r| r.2).sum();
-        let best = results.into_iter().reduce(|a, b| if b.1 < a.1 { b } else { a }).expect("at least one chain");
-        Ok(Found::of(best.0, measure, spent))
+        Ok(())
     }
+
+    fn chain_of(&self, start: &SampleSet, c: usize, progress: &dyn Progress) -> Result<Chain, Error> {
+        let (evaluations, seed, measure, chains) = (self.evaluations, self.seed, self.measure, self.chains());
+        if measure.is_smooth() {
+            let found = descend(start.points(), evaluations, seed, measure, progress)?;
+            let value = found.value();
+            return Ok(Chain { points: found.points, value, evaluations: found.evaluations });
+        }
+        let budget = evaluations / chains + usize::from(c < evaluations % chains);
+        let (points, value, spent) =
+            anneal(start.points(), budget, hash(seed, &[0x0a11ea1, c as u64]), measure, progress)?;
+        Ok(Chain { points, value, evaluations: spent })
+    }
+}
+
+/// One chain of an [`Optimize`] run: its best set, that set's value on the measure and the
+/// evaluations it spent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chain {
+    /// The chain's best set.
+    pub points: Vec<Point>,
+    /// Its value on the run's measure.
+    pub value: f64,
+    /// Evaluations spent.
+    pub evaluations: usize,
 }
 
 /// Indices of the sample points on the witness's line, and the direction (unit normal) that moves a

@@ -752,6 +752,62 @@ fn optimize<'py>(
     Ok((points, found_result(found, begin.elapsed().as_secs_f64())))
 }
 
+/// The chains of an optimisation run with these settings (for splitting it over tasks).
+#[pyfunction]
+#[pyo3(signature = (evaluations, seed, measure="halfplane"))]
+fn optimize_chains(evaluations: usize, seed: u64, measure: &str) -> PyResult<usize> {
+    if evaluations == 0 {
+        return Err(PyValueError::new_err("evaluations: at least one evaluation"));
+    }
+    let optimize = Optimize { evaluations, seed, threads: None, measure: parse_measure(measure)? };
+    Ok(optimize.chains())
+}
+
+/// Chain `chain` of an optimisation run from `start`, on the calling thread: `(points, value,
+/// evaluations)`.
+#[pyfunction]
+#[pyo3(signature = (start, evaluations, seed, chain, measure="halfplane"))]
+fn optimize_chain<'py>(
+    py: Python<'py>,
+    start: &Bound<'py, PyAny>,
+    evaluations: usize,
+    seed: u64,
+    chain: usize,
+    measure: &str,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, usize)> {
+    let measure = parse_measure(measure)?;
+    let set = sample_set("start", start)?;
+    let optimize = Optimize { evaluations, seed, threads: Some(1), measure };
+    let found = run(py, true, None, |p| optimize.chain(&set, chain, p))?;
+    Ok((points_array(py, &found.points), found.value, found.evaluations))
+}
+
+/// The result of an optimisation run from its chains, in order: `(points, result)`, as
+/// [`optimize`] returns.
+#[pyfunction]
+#[pyo3(signature = (evaluations, seed, chains, seconds, measure="halfplane"))]
+fn optimize_best<'py>(
+    py: Python<'py>,
+    evaluations: usize,
+    seed: u64,
+    chains: Vec<(Bound<'py, PyAny>, f64, usize)>,
+    seconds: f64,
+    measure: &str,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
+    let optimize = Optimize { evaluations, seed, threads: None, measure: parse_measure(measure)? };
+    let chains = chains
+        .into_iter()
+        .enumerate()
+        .map(|(c, (points, value, evaluations))| {
+            let set = sample_set(&format!("chains[{c}]"), &points)?;
+            Ok(jaggies::search::Chain { points: set.points().to_vec(), value, evaluations })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let found = optimize.best_of_chains(chains).map_err(python_error)?;
+    let points = points_array(py, &found.points);
+    Ok((points, found_result(found, seconds)))
+}
+
 /// The exact half-plane discrepancy, reusing its buffers across calls: the fastest way to measure
 /// many small sets from Python (one per thread: a second thread using the same evaluator at the
 /// same time gets an error).
@@ -1012,6 +1068,9 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(search, m)?,
         wrap_pyfunction!(search_range, m)?,
         wrap_pyfunction!(search_candidate, m)?,
+        wrap_pyfunction!(optimize_chains, m)?,
+        wrap_pyfunction!(optimize_chain, m)?,
+        wrap_pyfunction!(optimize_best, m)?,
         wrap_pyfunction!(spectrum, m)?,
         wrap_pyfunction!(centres, m)?,
         wrap_pyfunction!(read_text, m)?,

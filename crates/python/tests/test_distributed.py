@@ -177,3 +177,31 @@ def test_a_bad_search_is_refused_before_anything_is_submitted(client):
         jd.search("grdi", 16, 10, client=client)
     with pytest.raises(ValueError, match="candidates: at least one candidate"):
         jd.search("jittered", 16, 0, client=client)
+
+
+@pytest.mark.parametrize("measure, evaluations", [("halfplane", 203), ("star", 90), ("l2-star", 40)])
+def test_an_optimisation_split_over_the_cluster_is_the_local_one(client, measure, evaluations):
+    from jaggies import distributed as jd
+
+    start = jaggies.sample("random", 12, seed=4)
+    points, result = jd.optimize(start, evaluations, seed=9, measure=measure, client=client)
+    local_points, local = jaggies.optimize(start=start, evaluations=evaluations, seed=9, measure=measure)
+    assert np.array_equal(points, local_points)
+    assert result.value == local.value and result.evaluations == local.evaluations == evaluations
+    assert without_time(result.to_dict()) == without_time(local.to_dict())
+
+
+def test_a_bad_optimisation_is_refused_before_anything_is_submitted(client):
+    from jaggies import distributed as jd
+
+    deadline = time.monotonic() + 30
+    while client.who_has() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    before = len(client.who_has())
+    with pytest.raises(ValueError, match="evaluations: at least one evaluation"):
+        jd.optimize(jaggies.sample("random", 8, seed=1), 0, client=client)
+    with pytest.raises(ValueError, match="nope"):
+        jd.optimize(jaggies.sample("random", 8, seed=1), 10, measure="nope", client=client)
+    with pytest.raises(ValueError, match="y = 2 is outside the pixel"):
+        jd.optimize(np.array([[0.5, 2.0]]), 10, client=client)
+    assert len(client.who_has()) == before

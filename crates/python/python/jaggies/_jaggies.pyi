@@ -111,6 +111,13 @@ def search_range(
 def search_candidate(
     kind: str, n: int, candidates: int, seed: int, k: int, measure: str = "halfplane"
 ) -> Tuple[npt.NDArray[np.float64], Result]: ...
+def optimize_chains(evaluations: int, seed: int, measure: str = "halfplane") -> int: ...
+def optimize_chain(
+    start: Any, evaluations: int, seed: int, chain: int, measure: str = "halfplane"
+) -> Tuple[np.ndarray, float, int]: ...
+def optimize_best(
+    evaluations: int, seed: int, chains: list[Tuple[Any, float, int]], seconds: float, measure: str = "halfplane"
+) -> Tuple[np.ndarray, Result]: ...
 def optimize(
     start: Any,
     evaluations: int,

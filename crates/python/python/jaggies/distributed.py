@@ -5,7 +5,8 @@ and returns a *partial* (the lines that may attain the maximum), and the merge f
 run would, so the value and the witness are the same bit for bit however the work was split
 (``jaggies::discrepancy::partial``). A best-of-K search splits by candidates: each task returns
 the best of its range (index and value), and the best of those is the single run's choice
-(``jaggies::search::BestOf::best_in``).
+(``jaggies::search::BestOf::best_in``). An optimisation splits by annealing chains, each a task,
+and the best of them in chain order is the single run's result (``jaggies::search::Optimize::chain``).
 
 >>> from jaggies import distributed          # doctest: +SKIP
 >>> distributed.discrepancy(points, tasks=8) # a LocalCluster on this machine  # doctest: +SKIP
@@ -26,14 +27,14 @@ from typing import Any, Iterator, List, Optional, Tuple
 
 import numpy as np
 
-from . import Result, _jaggies
+from . import Result, _jaggies, _method
 
 try:
     from dask.distributed import Client, LocalCluster, as_completed
 except ImportError as e:  # dask is an optional dependency
     raise ImportError("jaggies.distributed needs dask.distributed: pip install 'dask[distributed]'") from e
 
-__all__ = ["centre_ranges", "discrepancy", "partial_task", "search", "search_task"]
+__all__ = ["centre_ranges", "discrepancy", "optimize", "optimize_task", "partial_task", "search", "search_task"]
 
 
 def centre_ranges(centres: int, tasks: int) -> List[Tuple[int, int]]:
@@ -137,6 +138,42 @@ def search(
             raise
     k, _ = min(bests, key=lambda best: (best[1], best[0]))
     return _jaggies.search_candidate(kind, n, candidates, seed, k, measure)
+
+
+def optimize_task(start: np.ndarray, evaluations: int, seed: int, chain: int, measure: str) -> Tuple[np.ndarray, float, int]:
+    """One task of a split optimisation: chain ``chain`` as ``(points, value, evaluations)``."""
+    return _jaggies.optimize_chain(start, evaluations, seed, chain, measure)
+
+
+def optimize(
+    start: Any,
+    evaluations: int,
+    *,
+    seed: int = 0,
+    measure: str = "halfplane",
+    client: Optional[Client] = None,
+) -> Tuple[np.ndarray, Result]:
+    """Improves ``start`` (an ``(n, 2)`` array) as :func:`jaggies.optimize` with an integer
+    ``seed`` does, one task per annealing chain (four; one for the smooth measures); the same set
+    and result bit for bit.
+
+    The arguments are checked here, before anything is submitted. Interrupting cancels the tasks.
+    """
+    started = time.perf_counter()
+    points = np.ascontiguousarray(start, dtype=np.float64)
+    _jaggies.centres(points)  # checks the set, with the library's message
+    measure = _method(measure)
+    chains = _jaggies.optimize_chains(evaluations, seed, measure)  # checks evaluations and measure
+    with _client(client) as c:
+        remote = c.scatter(points, broadcast=True, hash=False)
+        futures = [c.submit(optimize_task, remote, evaluations, seed, k, measure, pure=False) for k in range(chains)]
+        try:
+            # In chain order: the first of the best wins a tie, as in the local run.
+            results = [future.result() for future in futures]
+        except BaseException:
+            c.cancel(futures)
+            raise
+    return _jaggies.optimize_best(evaluations, seed, results, time.perf_counter() - started, measure)
 
 
 def main(argv: Optional[List[str]] = None) -> int:
