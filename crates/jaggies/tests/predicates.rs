@@ -261,3 +261,63 @@ fn affine_sign_matches_rationals() {
     }
     let _ = Ordering::Equal;
 }
+
+/// The stage for coordinates with few significant bits (exact differences and products, then a
+/// comparison) at its boundary: differences of 26 and 27 significant bits, whose products need 52,
+/// 53 (exact, decided by the comparison) and 54 bits (rounded: the exact stage decides), on triples
+/// one unit in the last place from collinear, against rational arithmetic.
+#[test]
+fn named_case_products_at_the_53_bit_boundary() {
+    let mut rng = Rng::new(53);
+    let mut collinear = 0;
+    for case in 0..50_000 {
+        let bits = [26, 27][rng.below(2) as usize];
+        let grid = |rng: &mut Rng| (rng.below(1 << bits) | 1) as f64 / (1u64 << bits) as f64 / 2.0;
+        let (a, b) = (Point::new(grid(&mut rng), grid(&mut rng)), Point::new(grid(&mut rng), grid(&mut rng)));
+        // c on the line through a and b when the arithmetic is exact, else off it by rounding.
+        let t = rng.below(4) as f64 / 4.0;
+        let mut c = Point::new(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
+        if rng.chance(0.5) {
+            c.y = nudge(c.y, rng.below(3) as i64 - 1);
+        }
+        let expected = exact_sign(a, b, c);
+        collinear += (expected == Sign::Zero) as u32;
+        assert_eq!(orient2d(a, b, c), expected, "case {case}: orient2d({a:?}, {b:?}, {c:?})");
+        assert_eq!(orient2d(c, a, b), expected, "case {case}: rotated");
+    }
+    assert!(collinear > 5_000, "only {collinear} collinear triples");
+    // Determinants of one unit in the 54th bit: 27-bit p, r and q, s from Bézout with
+    // p·q − r·s = 1, so the two 54-bit products round to the same double and only exact
+    // arithmetic sees which is larger.
+    let mut tight = 0;
+    while tight < 2_000 {
+        let (p, r) = ((1 << 26) | rng.below(1 << 26) as i64, (1 << 26) | rng.below(1 << 26) as i64);
+        let Some((q, s)) = bezout(p, r) else { continue };
+        let scale = |v: i64| v as f64 / (1u64 << 28) as f64;
+        let (c, a, b) = (Point::new(0.0, 0.0), Point::new(scale(p), scale(r)), Point::new(scale(s), scale(q)));
+        // With the origin last, the determinant's two products are exactly p·q and r·s.
+        assert_eq!(exact_sign(a, b, c), Sign::Positive);
+        assert_eq!(orient2d(a, b, c), Sign::Positive, "orient2d({a:?}, {b:?}, {c:?})");
+        assert_eq!(orient2d(b, a, c), Sign::Negative, "orient2d({b:?}, {a:?}, {c:?})");
+        tight += 1;
+    }
+}
+
+/// `(q, s)` with `p·q − r·s = 1` and `0 < q < r`, `0 < s < p`, when `p` and `r` are coprime.
+fn bezout(p: i64, r: i64) -> Option<(i64, i64)> {
+    // Extended Euclid: x·p + y·r = gcd.
+    let (mut old_r, mut rr) = (p, r);
+    let (mut old_x, mut x) = (1i64, 0i64);
+    while rr != 0 {
+        let k = old_r / rr;
+        (old_r, rr) = (rr, old_r - k * rr);
+        (old_x, x) = (x, old_x - k * x);
+    }
+    if old_r != 1 {
+        return None;
+    }
+    // p·q ≡ 1 (mod r): q = old_x mod r, then s = (p·q − 1)/r.
+    let q = old_x.rem_euclid(r);
+    let s = (p * q - 1) / r;
+    (q > 0 && s > 0).then_some((q, s))
+}

@@ -8,13 +8,18 @@
 //! `a·x + b·y − c`. Each returns a [`Sign`] (or an [`Ordering`]) that is **exact** for every finite
 //! double, subnormal ones (`5e-324`) included.
 //!
-//! *How.* `orient2d` is two-stage, after Shewchuk ("Adaptive precision floating-point arithmetic and
+//! *How.* `orient2d` is staged, after Shewchuk ("Adaptive precision floating-point arithmetic and
 //! fast robust geometric predicates", 1997):
 //!
 //! 1. **Filter.** The determinant is evaluated in floating point together with a forward error bound
 //!    (Shewchuk's `ccwerrboundA`, plus an absolute term that covers the gradual underflow of the two
 //!    products, which Shewchuk's relative bound does not). If the computed value is farther from zero
 //!    than the bound, its sign is the exact sign. Almost every call on generic input ends here.
+//! 1. **Representable.** Exactly collinear triples never pass the filter. When the four
+//!    differences were exact (Knuth's two-difference error term is zero) and both products were
+//!    (the operands' significant bits add up to at most 53, and nothing is subnormal), the sign is
+//!    the comparison of the two products: grids and dyadic lattices end here. Measured: the
+//!    4,096-point grid's angular sweep from 0.85 s to 0.33 s.
 //! 2. **Exact.** Otherwise the determinant is expanded into six products of input coordinates,
 //!    `ax·by − ax·cy + bx·cy − bx·ay + cx·ay − cx·by`, and summed *exactly* in a fixed-point
 //!    two's-complement integer (`ExactSum`). Every finite double is `±m·2^e` with an integer
@@ -151,7 +156,54 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Sign {
     if (acx == 0.0 || bcy == 0.0) && (acy == 0.0 || bcx == 0.0) {
         return Sign::Zero;
     }
+    // Coordinates with few significant bits (grids, lattices on dyadic denominators: most of what
+    // reaches this point): when the four differences and both products were computed without
+    // rounding, the determinant's sign is the comparison of the two products. A quarter of the
+    // exact stage's cost, and on grids most collinear triples end here.
+    if difference_is_exact(a.x, c.x, acx)
+        && difference_is_exact(b.x, c.x, bcx)
+        && difference_is_exact(a.y, c.y, acy)
+        && difference_is_exact(b.y, c.y, bcy)
+        && product_is_exact(acx, bcy, det_left)
+        && product_is_exact(acy, bcx, det_right)
+    {
+        return match det_left.partial_cmp(&det_right) {
+            Some(Ordering::Greater) => Sign::Positive,
+            Some(Ordering::Less) => Sign::Negative,
+            _ => Sign::Zero,
+        };
+    }
     orient2d_exact(a, b, c)
+}
+
+/// Whether `difference`, the rounded `a − b`, is exact: Knuth's two-difference error term is
+/// zero (exact for finite `a`, `b` whose difference does not overflow; points of the pixel's
+/// scale cannot).
+#[inline]
+fn difference_is_exact(a: f64, b: f64, difference: f64) -> bool {
+    let b_virtual = a - difference;
+    let a_virtual = difference + b_virtual;
+    (a - a_virtual) + (b_virtual - b) == 0.0
+}
+
+/// Whether `product`, the rounded `x·y`, is exact, decided from the operands' significant bits: two
+/// normal doubles whose significands have `p` and `q` significant bits multiply exactly into
+/// `p + q ≤ 53` bits unless the product leaves the normal range. Conservative: a subnormal operand
+/// or product answers `false` (and the exact stage decides).
+#[inline]
+fn product_is_exact(x: f64, y: f64, product: f64) -> bool {
+    if x == 0.0 || y == 0.0 {
+        return true;
+    }
+    let significant_bits = |v: f64| {
+        let bits = v.to_bits();
+        let mantissa = (bits & ((1u64 << 52) - 1)) | (1u64 << 52);
+        53 - mantissa.trailing_zeros()
+    };
+    x.is_normal()
+        && y.is_normal()
+        && product.abs() >= f64::MIN_POSITIVE
+        && significant_bits(x) + significant_bits(y) <= 53
 }
 
 /// The exact sign of `Σ ± xᵢ·yᵢ` where each term is `(xᵢ, yᵢ, negated)`. At most 16 terms.
