@@ -15,12 +15,12 @@
 //!    (Shewchuk's `ccwerrboundA`, plus an absolute term that covers the gradual underflow of the two
 //!    products, which Shewchuk's relative bound does not). If the computed value is farther from zero
 //!    than the bound, its sign is the exact sign. Almost every call on generic input ends here.
-//! 1. **Representable.** Exactly collinear triples never pass the filter. When the four
+//! 2. **Representable.** Exactly collinear triples never pass the filter. When the four
 //!    differences were exact (Knuth's two-difference error term is zero) and both products were
 //!    (the operands' significant bits add up to at most 53, and nothing is subnormal), the sign is
 //!    the comparison of the two products: grids and dyadic lattices end here. Measured: the
 //!    4,096-point grid's angular sweep from 0.85 s to 0.33 s.
-//! 2. **Exact.** Otherwise the determinant is expanded into six products of input coordinates,
+//! 3. **Exact.** Otherwise the determinant is expanded into six products of input coordinates,
 //!    `ax·by − ax·cy + bx·cy − bx·ay + cx·ay − cx·by`, and summed *exactly* in a fixed-point
 //!    two's-complement integer (`ExactSum`). Every finite double is `±m·2^e` with an integer
 //!    `m < 2^53` and `e ≥ −1074`, so each product is an integer `< 2^106` times a power of two and
