@@ -21,30 +21,41 @@
 //! of sample points is that group's line, already evaluated; one alone takes the current count.
 //!
 //! *Exact order, cheaply.* Entries sort by a fixed-point pseudo-angle (`pencil_key`) packed with
-//! the point's index into one `u64`, by a counting sort on the top bits. By the error bound proved
+//! the point's index into one `u64`, by a counting sort on the top bits (in two levels past 2¹⁶
+//! entries, so that the scattered stores stay in cache: `sort_entries`). By the error bound proved
 //! at `pencil_key`, two keys at least two units apart are in the exact order
 //! (`cmp_pencil_keys`); so the order can be wrong only inside *uncertain runs* of entries whose
 //! consecutive keys are closer than that, and everything across runs is certified. Each uncertain
 //! run (rare for generic points; the collinear groups of lattices) is sorted with the exact
 //! comparator [`cmp_pencil_direction`] (an insertion sort, or a merge sort past a budget, so the worst
-//! case stays `O(m log m)`), and the sweep decides adjacent pairs by the keys where they are two units
-//! apart and exactly otherwise. No decision depends on an unchecked float.
+//! case stays `O(m log m)`) when the sweep reaches it, and the sweep decides adjacent pairs by the
+//! keys where they are two units apart and exactly otherwise. No decision depends on an unchecked
+//! float.
+//!
+//! *Passes.* Per centre: the keys (one loop per half, no scattered store, so they vectorise), the
+//! bucket counts, the sort, then pass 1 (groups and counts, branch-free for single points) and
+//! pass 2 (evaluation) alternating over chunks of 2,048 entries, so the candidates between them
+//! stay in the first-level cache. Per entry that is about 10 ns at `m = 4,096` and 12 ns at
+//! `10⁵` on the reference machine (docs/benchmarks.md, "Large n"), against 1.8 ns for one exact
+//! orientation test.
 //!
 //! *Areas.* For a centre strictly inside the pixel, the directions to the four corners are events
 //! of the same sweep (`CornerEvents`): between events the rotating line leaves the pixel through
 //! fixed edges, decided exactly, so each area is a two-term formula (`area_left_of_chord`).
 //!
 //! *Pruning.* Rotating about an interior centre, the area is `R²/2`-Lipschitz in the angle (`R` the
-//! distance to the farthest corner), and the angle is within a factor 2 of the pseudo-angle; so the key difference to the last line whose area was
-//! constructed bounds the area of the next (`area_reach`). When no area in that interval lets the
+//! distance to the farthest corner), and the angle is within a factor 2 of the pseudo-angle; so the
+//! key difference to the last line whose area was constructed bounds the area of the next
+//! (`area_reach`). When no area in that interval lets the
 //! line strictly beat the best so far (`Best::cannot_improve`), its area is not constructed.
 //! Skipped lines could not have replaced the best (ties keep the earlier one), so the result, witness
 //! included, is the same as without pruning; only fewer areas are built.
 //!
 //! *Parallelism.* The per-point sweeps are independent; with enough points they run on the current
-//! rayon pool, each split of the range of centres keeping one running best. The result is the first
-//! strict maximum in a fixed order (centres in lexicographic order, lines in sweep order), which is
-//! what any splitting merged left to right gives, so it does not depend on the number of threads.
+//! rayon pool (`sweep_centres`), each split of the range of centres keeping one running best. The
+//! best keeps every line within a margin of the float maximum and `Best::finish` decides among
+//! them exactly with a canonical tie-break, so neither the order of the centres nor the splitting
+//! nor the number of threads changes the value or the witness.
 
 use super::{boundary_partners, distinct, fractions, Best, Contender, Discrepancy, Through};
 use crate::construct::area_left_of;

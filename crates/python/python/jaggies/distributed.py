@@ -46,13 +46,14 @@ def centre_ranges(centres: int, tasks: int) -> List[Tuple[int, int]]:
 
 
 def partial_task(points: np.ndarray, start: int, end: int) -> str:
-    """One task: the partial sweep of centres ``start..end`` (JSON text), on the worker's threads."""
-    return _jaggies.partial(points, start, end, -1, None)
+    """One task: the partial sweep of centres ``start..end`` (JSON text), on one thread: Dask's
+    worker threads are the parallelism (``dask worker --nthreads N`` runs N tasks at once)."""
+    return _jaggies.partial(points, start, end, 1, None)
 
 
 def search_task(kind: str, n: int, candidates: int, seed: int, measure: str, start: int, end: int) -> Tuple[int, float]:
     """One task of a split search: the best of candidates ``start..end`` as ``(k, value)``."""
-    return _jaggies.search_range(kind, n, candidates, seed, start, end, -1, measure)
+    return _jaggies.search_range(kind, n, candidates, seed, start, end, 1, measure)
 
 
 @contextlib.contextmanager
