@@ -52,7 +52,10 @@ def test_two_threads_compute_at_once_with_the_same_results():
 
 def test_evaluator_releases_the_gil_and_refuses_concurrent_use():
     evaluator = jaggies.Evaluator()
-    big = jaggies.sample("random", 3000, seed=3)
+    # Long enough (about half a second) that the other thread is seen holding the evaluator; the
+    # test does not assume how long, it tries until it sees it or the other thread is done (a
+    # sleep of 50 ms stopped being enough when the sweep got faster).
+    big = jaggies.sample("random", 8000, seed=3)
     errors = []
 
     def use():
@@ -63,13 +66,17 @@ def test_evaluator_releases_the_gil_and_refuses_concurrent_use():
 
     t = threading.Thread(target=use)
     t.start()
+    # Give the thread time to take the evaluator first (a tiny call of ours colliding with its
+    # start would fail it instead).
     time.sleep(0.05)
-    # The other thread holds the evaluator: a second user gets a clear error, not a data race.
+    # While the other thread holds the evaluator, a second user gets a clear error, not a data race.
     second = None
-    try:
-        evaluator([[0.5, 0.5]])
-    except RuntimeError as e:
-        second = str(e)
+    while second is None and t.is_alive():
+        try:
+            evaluator([[0.5, 0.5]])
+        except RuntimeError as e:
+            second = str(e)
+        time.sleep(0.005)
     t.join()
     assert second is not None and "borrow" in second.lower()
     assert errors == []
