@@ -777,7 +777,7 @@ fn optimize_chain<'py>(
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, usize)> {
     let measure = parse_measure(measure)?;
     let set = sample_set("start", start)?;
-    let optimize = Optimize { evaluations, seed, threads: Some(1), measure };
+    let optimize = Optimize { evaluations, seed, threads: None, measure };
     let found = run(py, true, None, |p| optimize.chain(&set, chain, p))?;
     Ok((points_array(py, &found.points), found.value, found.evaluations))
 }

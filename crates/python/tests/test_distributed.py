@@ -55,6 +55,15 @@ def client():
             yield c
 
 
+def settled_keys(client):
+    """The keys the cluster holds once the earlier tests' keys are gone: they are released
+    asynchronously (a fresh clone's run once counted 15 of them going away during a test)."""
+    deadline = time.monotonic() + 30
+    while client.who_has() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    return len(client.who_has())
+
+
 def test_a_cluster_gives_the_local_result_bit_for_bit(client):
     from jaggies import distributed as jd
 
@@ -97,12 +106,7 @@ def test_a_killed_worker_does_not_change_the_result(client):
 def test_bad_input_is_refused_before_anything_is_submitted(client):
     from jaggies import distributed as jd
 
-    # The earlier tests' keys are released asynchronously (a fresh clone's run once counted 15 of
-    # them going away during this test): start from a settled cluster.
-    deadline = time.monotonic() + 30
-    while client.who_has() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    before = len(client.who_has())
+    before = settled_keys(client)
     with pytest.raises(ValueError, match="sample: point 2: y = 3 is outside the pixel"):
         jd.discrepancy([[0.5, 0.5], [0.5, 3.0]], client=client)
     with pytest.raises(ValueError, match="tasks: at least one task"):
@@ -194,10 +198,7 @@ def test_an_optimisation_split_over_the_cluster_is_the_local_one(client, measure
 def test_a_bad_optimisation_is_refused_before_anything_is_submitted(client):
     from jaggies import distributed as jd
 
-    deadline = time.monotonic() + 30
-    while client.who_has() and time.monotonic() < deadline:
-        time.sleep(0.05)
-    before = len(client.who_has())
+    before = settled_keys(client)
     with pytest.raises(ValueError, match="evaluations: at least one evaluation"):
         jd.optimize(jaggies.sample("random", 8, seed=1), 0, client=client)
     with pytest.raises(ValueError, match="nope"):

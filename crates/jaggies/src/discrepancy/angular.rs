@@ -260,37 +260,19 @@ fn sort_entries<'b>(
     counts: &mut Vec<u32>,
     fine_counts: &mut Vec<u32>,
 ) -> &'b mut [u64] {
-    let len = unsorted.len();
-    if len < TWO_LEVEL_MIN {
-        let buckets = BucketSort::new(len, 0, counts);
-        buckets.count(unsorted, counts);
-        buckets.finish(unsorted, counts, order);
+    if unsorted.len() < TWO_LEVEL_MIN {
+        BucketSort::new(unsorted.len(), 0, counts).sort(unsorted, counts, order);
         return order;
     }
-    let shift = 64 - COARSE_BITS;
-    counts.clear();
-    counts.resize((1 << COARSE_BITS) + 1, 0);
-    for &e in unsorted.iter() {
-        counts[(e >> shift) as usize + 1] += 1;
-    }
-    let mut total = 0;
-    for c in counts.iter_mut() {
-        total += *c;
-        *c = total;
-    }
-    // counts[b] is where bucket b starts; scattering advances it to where b ends, which is where
-    // b + 1 starts: afterwards bucket b is counts[b − 1]..counts[b].
-    for &e in unsorted.iter() {
-        let slot = &mut counts[(e >> shift) as usize];
-        order[*slot as usize] = e;
-        *slot += 1;
-    }
+    // The first level is the same counting sort on the top bits, without the repair passes: its
+    // buckets are sorted by the second level. Scattering leaves counts[b] where bucket b ends.
+    let coarse = BucketSort::with_bits(COARSE_BITS, 0, counts);
+    coarse.count(unsorted, counts);
+    coarse.scatter(unsorted, counts, order);
     let mut start = 0;
     for &end in &counts[..1 << COARSE_BITS] {
         let (from, to) = (&order[start..end as usize], &mut unsorted[start..end as usize]);
-        let buckets = BucketSort::new(from.len(), COARSE_BITS, fine_counts);
-        buckets.count(from, fine_counts);
-        buckets.finish(from, fine_counts, to);
+        BucketSort::new(from.len(), COARSE_BITS, fine_counts).sort(from, fine_counts, to);
         start = end as usize;
     }
     unsorted
@@ -303,9 +285,10 @@ const TWO_LEVEL_MIN: usize = 1 << 16;
 const COARSE_BITS: u32 = 8;
 
 /// A counting sort on the key's top bits below the `skip` bits that all its entries share, into
-/// about one bucket per entry: [`BucketSort::count`] counts them per bucket (`counts[bucket + 1]`);
-/// [`BucketSort::finish`] scatters them into `order`, then one branch-free compare-exchange pass
-/// and one insertion pass fix the buckets holding several entries. When many keys share a bucket
+/// about one bucket per entry ([`BucketSort::sort`]): [`BucketSort::count`] counts them per bucket
+/// (`counts[bucket + 1]`), [`BucketSort::scatter`] puts them in bucket order into `order`, then
+/// one branch-free compare-exchange pass and one insertion pass fix the buckets holding several
+/// entries. When many keys share a bucket
 /// (lattices, collinear points) the insertion pass exceeds its budget and a comparison sort takes
 /// over.
 struct BucketSort {
@@ -317,8 +300,13 @@ impl BucketSort {
     /// Below this many entries a comparison sort wins.
     const MIN_ENTRIES: usize = 8;
 
+    /// About one bucket per entry: `2^bits ≥ entries`.
     fn new(entries: usize, skip: u32, counts: &mut Vec<u32>) -> BucketSort {
-        let bits = usize::BITS - (entries.max(2) - 1).leading_zeros(); // 2^bits ≥ entries
+        BucketSort::with_bits(usize::BITS - (entries.max(2) - 1).leading_zeros(), skip, counts)
+    }
+
+    /// `2^bits` buckets, with `counts` cleared for them.
+    fn with_bits(bits: u32, skip: u32, counts: &mut Vec<u32>) -> BucketSort {
         counts.clear();
         counts.resize((1 << bits) + 1, 0);
         BucketSort { skip, shift: 64 - bits }
@@ -330,20 +318,27 @@ impl BucketSort {
     }
 
     fn count(&self, unsorted: &[u64], counts: &mut [u32]) {
-        if unsorted.len() >= BucketSort::MIN_ENTRIES {
-            for &e in unsorted {
-                counts[self.bucket(e) + 1] += 1;
-            }
+        for &e in unsorted {
+            counts[self.bucket(e) + 1] += 1;
         }
     }
 
-    fn finish(&self, unsorted: &[u64], counts: &mut [u32], order: &mut [u64]) {
+    /// Sorts `unsorted` into `order` (`counts` as [`BucketSort::new`] left them).
+    fn sort(&self, unsorted: &[u64], counts: &mut [u32], order: &mut [u64]) {
         let m = unsorted.len();
         if m < BucketSort::MIN_ENTRIES {
             order.copy_from_slice(unsorted);
             order.sort_unstable();
             return;
         }
+        self.count(unsorted, counts);
+        self.scatter(unsorted, counts, order);
+        BucketSort::repair(order);
+    }
+
+    /// Puts the counted entries into `order` bucket by bucket, each bucket in input order; leaves
+    /// `counts[b]` where bucket `b` ends.
+    fn scatter(&self, unsorted: &[u64], counts: &mut [u32], order: &mut [u64]) {
         let mut total = 0;
         for c in counts.iter_mut() {
             total += *c;
@@ -354,6 +349,11 @@ impl BucketSort {
             order[*slot as usize] = e;
             *slot += 1;
         }
+    }
+
+    /// Sorts an order whose buckets are in place but not sorted inside.
+    fn repair(order: &mut [u64]) {
+        let m = order.len();
         // Most buckets hold one or two entries, the two in random order: one compare-exchange pass
         // puts those right without the mispredictions of an insertion sort. The larger of each pair
         // is carried in a register, not stored and reloaded: that store-to-load chain was the cost.

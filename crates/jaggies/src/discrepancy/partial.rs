@@ -117,7 +117,7 @@ pub fn partial(set: &SampleSet, range: Range<usize>, progress: &dyn Progress) ->
     let fractions = fractions(d.n);
     let mut weights = Vec::new();
     fill_weights_with_partners(&d, &mut weights);
-    let best = sweep_centres(&d, &weights, &fractions, range.clone(), progress).map_err(|_| Error::Cancelled)?;
+    let best = sweep_centres(&d, &weights, &fractions, range.clone(), progress)?;
     let (largest, non_finite, contenders) = best.into_parts();
     let lines = contenders
         .into_iter()
