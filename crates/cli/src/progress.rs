@@ -7,13 +7,23 @@ use std::io::IsTerminal;
 
 /// A bar counting `total` steps; hidden unless standard error is a terminal.
 pub fn bar(total: u64, what: &str) -> Bar {
+    styled(total, what, "{msg} [{bar:40}] {pos}/{len} ({rate}, {eta} left)")
+}
+
+/// A bar over `total` units of work that are not worth counting aloud (the scaling study's units
+/// are `n` per centre swept, billions of them): a percentage and the time left.
+pub fn work_bar(total: u64, what: &str) -> Bar {
+    styled(total, what, "{msg} [{bar:40}] {percent}% ({eta} left)")
+}
+
+fn styled(total: u64, what: &str, template: &str) -> Bar {
     let bar = if std::io::stderr().is_terminal() {
         ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
     } else {
         ProgressBar::hidden()
     };
     bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({rate}, {eta} left)")
+        ProgressStyle::with_template(template)
             .expect("a valid template")
             .with_key("rate", |state: &ProgressState, w: &mut dyn std::fmt::Write| {
                 let _ = write!(w, "{}/s", rate(state.per_sec()));

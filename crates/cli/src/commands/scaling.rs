@@ -37,8 +37,8 @@ pub fn run(args: &Args) -> Result<()> {
                 .map_err(|e| crate::error::input(format!("{}: not a scaling.json: {e}", file.display())))?
         }
         None => {
-            let bar =
-                progress::bar(Scaling::units(&args.exponents, args.one_thread_up_to), "exact discrepancy at large n");
+            let units = Scaling::units(&args.exponents, args.one_thread_up_to);
+            let bar = progress::work_bar(units, "exact discrepancy at large n");
             let report = study(&args.exponents, args.one_thread_up_to, &bar)?;
             bar.finish_and_clear();
             report
