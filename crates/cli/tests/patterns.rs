@@ -104,6 +104,46 @@ fn optimize_improves_on_its_start() {
 }
 
 #[test]
+fn optimize_keeps_a_symmetry_and_refuses_one_the_set_or_measure_cannot_have() {
+    let dir = temp_dir("optimize-symmetry");
+    let out = dir.join("quarter.txt");
+    let o = jaggies(&[
+        "optimize",
+        "--kind",
+        "cmj",
+        "-n",
+        "16",
+        "--evaluations",
+        "400",
+        "--symmetry",
+        "quarter-turn",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["symmetry"], "quarter-turn");
+    let rechecked = jaggies(&["discrepancy", "--algorithm", "brute", "--json", out.to_str().unwrap()]);
+    let r: serde_json::Value = serde_json::from_str(&stdout(&rechecked)).unwrap();
+    assert_eq!(r["discrepancy"], v["discrepancy"], "the oracle's value of the file written");
+    for (args, needle) in [
+        (vec!["-n", "18", "--symmetry", "quarter-turn"], "n mod 4"),
+        (vec!["-n", "16", "--symmetry", "half-turn", "--measure", "star"], "rotations"),
+        (vec!["-n", "16", "--symmetry", "sideways"], "sideways"),
+    ] {
+        let refused = dir.join("refused.txt");
+        let mut all = vec!["optimize", "--kind", "random", "--evaluations", "10", "--out", refused.to_str().unwrap()];
+        all.extend(args);
+        let o = jaggies(&all);
+        assert_eq!(o.status.code(), Some(2), "{all:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(needle), "{all:?}: {err}");
+        assert!(!refused.exists(), "no file for a refused run");
+    }
+}
+
+#[test]
 fn plot_writes_png_and_svg() {
     let dir = temp_dir("plot");
     let set = dir.join("set.txt");

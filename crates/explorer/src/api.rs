@@ -11,7 +11,7 @@
 //! | `POST /api/construction` | `points` | per inserted line, the edges its zone walk visited |
 //! | `POST /api/render` | `points`, `angle` | a half-plane edge rendered with the pattern, and the exact image |
 //! | `POST /api/search` | `kind`, `n`, `candidates`, `seed`, `measure` | server-sent events ([`crate::jobs`]) |
-//! | `POST /api/optimize` | `points`, `evaluations`, `seed`, `measure` | server-sent events |
+//! | `POST /api/optimize` | `points`, `evaluations`, `seed`, `measure`, `symmetry` | server-sent events |
 //! | `GET /api/jobs` | | `running`: searches and optimisations still computing |
 //!
 //! Points are `[x, y]` pairs of doubles, written and read back exactly (shortest round-trip text).
@@ -446,6 +446,9 @@ struct OptimizeRequest {
     seed: u64,
     #[serde(default)]
     measure: Option<String>,
+    /// `auto` (the default), `none`, `half-turn` or `quarter-turn`.
+    #[serde(default)]
+    symmetry: Option<String>,
 }
 
 async fn optimize(Shared(state): Shared<State>, Body(request): Body<OptimizeRequest>) -> Result<Response, ApiError> {
@@ -457,7 +460,13 @@ async fn optimize(Shared(state): Shared<State>, Body(request): Body<OptimizeRequ
             request.evaluations, LIMITS.evaluations
         )));
     }
-    let optimize = Optimize { evaluations: request.evaluations, seed: request.seed, threads: None, measure };
+    let symmetry = match request.symmetry.as_deref() {
+        None => jaggies::search::Symmetry::Auto,
+        Some(name) => name.parse().map_err(|e: jaggies::Error| bad_request(e.to_string()))?,
+    };
+    let optimize = Optimize { evaluations: request.evaluations, seed: request.seed, threads: None, measure, symmetry };
+    // Refused here, with a 400, rather than in the job's stream.
+    optimize.check(set.len()).map_err(|e| bad_request(e.to_string()))?;
     Ok(jobs::stream(optimize.evaluations as u64, &state.running_jobs, move |progress| {
         json_of(&optimize.run(&set, progress)?)
     })

@@ -344,6 +344,22 @@ async fn search_and_optimise_stream_progress_then_the_exact_result() {
         .value;
     assert_eq!(result["discrepancy"].as_f64().unwrap(), value);
     assert!(value < before, "optimising made {before} into {value}");
+
+    // A symmetry the set cannot have, or one the measure does not keep, is a 400 that names it,
+    // before any job starts.
+    for (request, needle) in [
+        (json!({ "points": as_json(start.points()), "evaluations": 50, "symmetry": "sideways" }), "unknown symmetry"),
+        (json!({ "points": as_json(&start.points()[..10]), "evaluations": 50, "symmetry": "quarter-turn" }), "n mod 4"),
+        (
+            json!({ "points": as_json(start.points()), "evaluations": 50, "symmetry": "half-turn", "measure": "star" }),
+            "rotations",
+        ),
+    ] {
+        let (status, body) = call("POST", "/api/optimize", request.to_string()).await;
+        let body = String::from_utf8_lossy(&body);
+        assert_eq!(status, StatusCode::BAD_REQUEST, "{body}");
+        assert!(body.contains(needle), "{body}");
+    }
 }
 
 // ------------------------------------------------------------------ a real server over TCP

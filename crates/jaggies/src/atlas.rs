@@ -17,9 +17,18 @@
 //!
 //! *Replacement.* An entry is replaced only by a strictly better one ([`Entry::improves_on`]),
 //! compared exactly for the exact measures, so rebuilding the atlas can only lower it.
+//!
+//! *Building.* [`Budget::search`] makes the entry of one size: the best of [`START_CANDIDATES`]
+//! `cmj` sets, then the optimiser, evaluated afresh, or the grid when that is at least as good.
+//! It needs nothing but the library, so the command line (`jaggies atlas build`, one size after
+//! another) and a cluster (`jaggies.distributed.atlas_build`, one task per size) build the same
+//! entries, bit for bit.
 
 use crate::measures::{Measure, Measured};
 use crate::predicates::Point;
+use crate::progress::Progress;
+use crate::sampling::{generate, Kind};
+use crate::search::{BestOf, Optimize, Symmetry};
 use crate::text::{format_coordinate, parse_points};
 use crate::{Error, SampleSet};
 use std::fmt;
@@ -250,6 +259,102 @@ impl Entry {
             }
         }
         self.value < other.value
+    }
+}
+
+/// Candidates of the starting best-of-K search of a build.
+pub const START_CANDIDATES: usize = 256;
+
+/// How an atlas entry is searched for ([`Budget::search`]).
+///
+/// ```
+/// use jaggies::atlas::Budget;
+/// use jaggies::progress::Quiet;
+///
+/// let budget = Budget { evaluations: 300, seed: 1, measure: Default::default(), symmetry: Default::default() };
+/// let entry = budget.search(8, &Quiet).unwrap();
+/// assert!(budget.made(&entry));
+/// assert_eq!(entry.verify().unwrap().value(), entry.value);
+/// assert!(entry.value < 0.25);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Budget {
+    /// Exact evaluations of the optimiser, per size.
+    pub evaluations: usize,
+    /// Seed of the start and of the optimiser.
+    pub seed: u64,
+    /// The measure.
+    pub measure: Measure,
+    /// The optimiser's symmetry (its default, [`Symmetry::Auto`], is the strongest).
+    pub symmetry: Symmetry,
+}
+
+impl Budget {
+    /// The entry's `method`: what [`Budget::search`] does for the measure.
+    pub fn method(&self) -> String {
+        let optimiser = match (self.measure, self.symmetry) {
+            (m, _) if m.is_smooth() => "projected Adam descent".to_string(),
+            (Measure::HalfPlane, s) if s != Symmetry::None => {
+                format!("symmetric annealing, symmetry {s}, 4 chains, quick rejection, free polish")
+            }
+            _ => "simulated annealing, 4 chains".to_string(),
+        };
+        format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser})")
+    }
+
+    /// The entry's `budget`: what was spent.
+    pub fn spent(&self) -> String {
+        format!("{START_CANDIDATES} + {} evaluations", self.evaluations)
+    }
+
+    /// The options of `jaggies atlas build` that reproduce this budget.
+    pub fn options(&self) -> String {
+        let symmetry = match self.symmetry {
+            Symmetry::Auto => String::new(),
+            s => format!(" --symmetry {s}"),
+        };
+        format!("--measure {} --budget {} --seed {}{symmetry}", self.measure, self.evaluations, self.seed)
+    }
+
+    /// Whether `entry` came from this budget (method, spending and seed): a rebuild skips it.
+    pub fn made(&self, entry: &Entry) -> bool {
+        entry.method.contains(&self.method()) && entry.budget == self.spent() && entry.seed == self.seed
+    }
+
+    /// The entry this budget finds for `n` points, its claims a fresh evaluation of its points.
+    /// Progress is in evaluations: [`START_CANDIDATES`] then the optimiser's.
+    pub fn search(&self, n: usize, progress: &dyn Progress) -> Result<Entry, Error> {
+        let start = BestOf {
+            kind: Kind::Cmj,
+            n,
+            candidates: START_CANDIDATES,
+            seed: self.seed,
+            threads: None,
+            measure: self.measure,
+        }
+        .run(progress)?;
+        let start = SampleSet::new(start.points)?;
+        let found = Optimize {
+            evaluations: self.evaluations,
+            seed: self.seed,
+            threads: None,
+            measure: self.measure,
+            symmetry: self.symmetry,
+        }
+        .run(&start, progress)?;
+        let command = format!("jaggies atlas build --sizes {n} {}", self.options());
+        let entry = Entry::new(found.points, self.measure, self.method(), self.spent(), self.seed, command.clone())?;
+        // The grid is optimal or nearly so for the smallest sizes, where annealing from random
+        // starts may not reach it: an entry is never worse than the grid.
+        let grid = Entry::new(
+            generate(Kind::Grid, n, 0)?.into_points(),
+            self.measure,
+            format!("the grid (better than {})", self.method()),
+            self.spent(),
+            self.seed,
+            command,
+        )?;
+        Ok(if grid.improves_on(&entry) { grid } else { entry })
     }
 }
 

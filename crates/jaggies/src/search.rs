@@ -18,6 +18,27 @@
 //! threads), each restarting from its best set when it stalls; the best set over all chains wins.
 //! Every evaluation is exact, and the budget counts them all.
 //!
+//! *Symmetric annealing* ([`Symmetry`]). The half-plane discrepancy does not change when the set
+//! turns a quarter turn about the pixel's centre. A chain may keep the set made of whole orbits of
+//! the quarter-turn (fours, and the centre when `n mod 4 = 1`) or of the half-turn (pairs, and the
+//! centre for odd `n`), and anneal only the orbits' representatives: a search space 4 or 2 times
+//! smaller, in which every move balances opposite sides of the pixel at once. An aimed move at a
+//! witness point on a turned copy moves its representative along the direction turned back. The
+//! start is the given set folded into the fundamental region (its points there, then the others
+//! turned into it). The last quarter of a symmetric chain's budget is a free polish from the
+//! middle of the schedule, which may break the symmetry where that helps. [`Symmetry::Auto`], the
+//! default, is a portfolio of chains with different symmetries ([`Symmetry::of_chain`]): which one
+//! wins depends on `n` (measured in docs/benchmarks.md, "The optimiser").
+//!
+//! *Quick rejection.* The new chains draw the Metropolis threshold before evaluating: the
+//! candidate is kept exactly when its value is at most `current − T·ln u` (the same rule as
+//! `u < exp(−Δ/T)`), so the evaluation may stop as soon as a line through the last witness's points
+//! or the moved points exceeds that bound (`Evaluator::evaluate_valid_unless_above`, which sweeps
+//! those centres first and otherwise returns the full evaluation, bit for bit). A rejected move
+//! then costs a few centres' sweeps instead of all. [`Symmetry::None`] is the plain annealing,
+//! unchanged (it draws `u` only for worse candidates), so that the atlas entries it made still
+//! reproduce from their commands.
+//!
 //! *Other measures* ([`Measure`]). Both take the measure to minimise. Best-of-K ranks the
 //! candidates by it. The optimiser anneals the exact ones (`halfplane`, and `star`, whose moves
 //! push the points on the witness box's far edges across them) and descends the smooth ones
@@ -221,7 +242,7 @@ pub const CHAINS: usize = 4;
 /// use jaggies::{progress::Quiet, search::Optimize};
 ///
 /// let start = generate(Kind::Random, 12, 3).unwrap();
-/// let found = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default() }.run(&start, &Quiet).unwrap();
+/// let found = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default(), symmetry: Default::default() }.run(&start, &Quiet).unwrap();
 /// assert!(found.discrepancy.value < jaggies::discrepancy(&start).value);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -234,13 +255,17 @@ pub struct Optimize {
     pub threads: Option<usize>,
     /// The measure to minimise.
     pub measure: Measure,
+    /// The rotation symmetry the chains keep while they anneal: [`Symmetry::Auto`] for the
+    /// strongest, [`Symmetry::None`] for the plain annealing. Rotations leave only the half-plane
+    /// measure unchanged: the others take `None` or `Auto`.
+    pub symmetry: Symmetry,
 }
 
 impl Optimize {
     /// Optimises from `start`, reporting each evaluation to `progress`: its [`Optimize::chains`]
     /// run in parallel, then [`Optimize::best_of_chains`].
     pub fn run(&self, start: &SampleSet, progress: &dyn Progress) -> Result<Found, Error> {
-        self.check()?;
+        self.check(start.len())?;
         let chains: Vec<Chain> = crate::parallel::with_threads(self.threads, || {
             (0..self.chains()).into_par_iter().map(|c| self.chain_of(start, c, progress)).collect::<Result<_, _>>()
         })??;
@@ -257,7 +282,7 @@ impl Optimize {
     /// use jaggies::{progress::Quiet, search::Optimize};
     ///
     /// let start = generate(Kind::Random, 12, 3).unwrap();
-    /// let optimize = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default() };
+    /// let optimize = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default(), symmetry: Default::default() };
     /// let chains = (0..optimize.chains()).map(|c| optimize.chain(&start, c, &Quiet).unwrap()).collect();
     /// assert_eq!(optimize.best_of_chains(chains).unwrap(), optimize.run(&start, &Quiet).unwrap());
     /// ```
@@ -272,7 +297,7 @@ impl Optimize {
     /// Chain `c` of [`Optimize::chains`] alone, on the current thread, reporting its evaluations
     /// to `progress`.
     pub fn chain(&self, start: &SampleSet, c: usize, progress: &dyn Progress) -> Result<Chain, Error> {
-        self.check()?;
+        self.check(start.len())?;
         if c >= self.chains() {
             return Err(Error::InvalidArgument {
                 name: "chain",
@@ -285,7 +310,7 @@ impl Optimize {
     /// The result of a run from all its chains, in order (the first of the best on a tie): what
     /// [`Optimize::run`] returns.
     pub fn best_of_chains(&self, chains: Vec<Chain>) -> Result<Found, Error> {
-        self.check()?;
+        self.check_settings()?;
         if chains.len() != self.chains() {
             return Err(Error::InvalidArgument {
                 name: "chains",
@@ -297,9 +322,35 @@ impl Optimize {
         Ok(Found::of(best.points, self.measure, spent))
     }
 
-    fn check(&self) -> Result<(), Error> {
+    /// Whether a run of these settings can start from `n` points: the errors [`Optimize::run`]
+    /// would return before any work (no evaluations; a rotation with a measure it changes, or
+    /// the quarter-turn with `n mod 4` of 2 or 3). A front end that hands the chains out checks
+    /// this before submitting anything.
+    ///
+    /// ```
+    /// use jaggies::search::{Optimize, Symmetry};
+    ///
+    /// let optimize = Optimize { evaluations: 10, seed: 0, threads: None, measure: Default::default(), symmetry: Symmetry::QuarterTurn };
+    /// assert!(optimize.check(16).is_ok());
+    /// assert!(optimize.check(18).is_err());
+    /// ```
+    pub fn check(&self, n: usize) -> Result<(), Error> {
+        self.check_settings()?;
+        (0..self.chains()).try_for_each(|c| Orbits::new(self.symmetry.of_chain(n, c), n).map(|_| ()))
+    }
+
+    fn check_settings(&self) -> Result<(), Error> {
         if self.evaluations == 0 {
             return Err(Error::InvalidArgument { name: "evaluations", message: "at least one evaluation".into() });
+        }
+        if matches!(self.symmetry, Symmetry::HalfTurn | Symmetry::QuarterTurn) && self.measure != Measure::HalfPlane {
+            return Err(Error::InvalidArgument {
+                name: "symmetry",
+                message: format!(
+                    "{}: only the half-plane measure is unchanged by rotations; use none or auto with {}",
+                    self.symmetry, self.measure
+                ),
+            });
         }
         Ok(())
     }
@@ -312,9 +363,216 @@ impl Optimize {
             return Ok(Chain { points: found.points, value, evaluations: found.evaluations });
         }
         let budget = evaluations / chains + usize::from(c < evaluations % chains);
+        let chain_seed = hash(seed, &[0x0a11ea1, c as u64]);
+        // Auto is the plain annealing for the measures rotations change.
+        if self.symmetry == Symmetry::None || measure != Measure::HalfPlane {
+            let orbits = Orbits::new(Symmetry::None, start.len())?;
+            let (points, value, spent) =
+                anneal(start.points(), &orbits, budget, chain_seed, measure, 0.0, false, progress)?;
+            return Ok(Chain { points, value, evaluations: spent });
+        }
+        let orbits = Orbits::new(self.symmetry.of_chain(start.len(), c), start.len())?;
+        if orbits.order == 1 {
+            let (points, value, spent) =
+                anneal(start.points(), &orbits, budget, chain_seed, measure, 0.0, true, progress)?;
+            return Ok(Chain { points, value, evaluations: spent });
+        }
+        // Symmetric annealing, then a free polish from the middle of the schedule, which may
+        // break the symmetry where that helps.
+        let polish = budget / POLISH_SHARE;
+        let folded = orbits.expand(&orbits.fold(start.points()));
         let (points, value, spent) =
-            anneal(start.points(), budget, hash(seed, &[0x0a11ea1, c as u64]), measure, progress)?;
-        Ok(Chain { points, value, evaluations: spent })
+            anneal(&folded, &orbits, budget - polish, chain_seed, measure, 0.0, true, progress)?;
+        if polish == 0 {
+            return Ok(Chain { points, value, evaluations: spent });
+        }
+        let free = Orbits::new(Symmetry::None, start.len())?;
+        let (polished, polished_value, polish_spent) =
+            anneal(&points, &free, polish, hash(chain_seed, &[0x9011]), measure, 0.5, true, progress)?;
+        let (points, value) = if polished_value < value { (polished, polished_value) } else { (points, value) };
+        Ok(Chain { points, value, evaluations: spent + polish_spent })
+    }
+}
+
+/// The share of a symmetric chain's budget (one part in this many) spent on the free polish.
+const POLISH_SHARE: usize = 4;
+
+/// A rotation symmetry about the pixel's centre that [`Optimize`] keeps while it anneals.
+///
+/// The half-plane discrepancy does not change when the set is rotated a quarter turn about the
+/// centre, so a set made of whole orbits of a rotation has its half-planes in classes of equal
+/// gap: annealing its orbit representatives searches a space 2 or 4 times smaller, and every move
+/// balances the set's opposite sides at once. Measured at equal budgets (docs/benchmarks.md,
+/// "The optimiser"), it reaches lower values than free annealing from n = 16 on.
+///
+/// ```
+/// use jaggies::search::Symmetry;
+///
+/// assert_eq!(Symmetry::Auto.resolve(16), Symmetry::QuarterTurn);
+/// assert_eq!(Symmetry::Auto.resolve(17), Symmetry::QuarterTurn); // 4 orbits of 4 and the centre
+/// assert_eq!(Symmetry::Auto.resolve(18), Symmetry::HalfTurn);
+/// assert_eq!("quarter-turn".parse::<Symmetry>(), Ok(Symmetry::QuarterTurn));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Symmetry {
+    /// No constraint: the plain annealing, every point moving on its own.
+    None,
+    /// Orbits of the half-turn `(x, y) ↦ (1 − x, 1 − y)`: pairs, and the centre when `n` is odd.
+    HalfTurn,
+    /// Orbits of the quarter-turn `(x, y) ↦ (1 − y, x)`: fours, and the centre when `n mod 4 = 1`
+    /// (other `n` are an error).
+    QuarterTurn,
+    /// A portfolio of chains ([`Symmetry::of_chain`]) for the half-plane measure, the plain
+    /// annealing for the others: the default.
+    #[default]
+    Auto,
+}
+
+impl Symmetry {
+    /// Every symmetry, by its name.
+    pub const ALL: [Symmetry; 4] = [Symmetry::None, Symmetry::HalfTurn, Symmetry::QuarterTurn, Symmetry::Auto];
+
+    /// Its name on the command line and in Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            Symmetry::None => "none",
+            Symmetry::HalfTurn => "half-turn",
+            Symmetry::QuarterTurn => "quarter-turn",
+            Symmetry::Auto => "auto",
+        }
+    }
+
+    /// The largest rotation group `n` points can be made of: [`Symmetry::Auto`] resolved, the
+    /// others as they are.
+    pub fn resolve(self, n: usize) -> Symmetry {
+        match self {
+            Symmetry::Auto if n % 4 <= 1 => Symmetry::QuarterTurn,
+            Symmetry::Auto => Symmetry::HalfTurn,
+            s => s,
+        }
+    }
+
+    /// The symmetry chain `c` of an [`Optimize`] run keeps. [`Symmetry::Auto`] is a portfolio,
+    /// by what won where (docs/benchmarks.md, "The optimiser"): for `n` divisible by 4 the
+    /// quarter-turn is best at every size measured, and three chains take it and one the
+    /// half-turn; for `n mod 4 = 1` (the quarter-turn's orbits and the centre) the chains take the
+    /// quarter-turn, the half-turn, none and the quarter-turn; otherwise neither the half-turn nor
+    /// none wins everywhere, and the chains alternate them.
+    ///
+    /// ```
+    /// use jaggies::search::Symmetry::{self, *};
+    ///
+    /// let chains = |n| (0..4).map(|c| Auto.of_chain(n, c)).collect::<Vec<Symmetry>>();
+    /// assert_eq!(chains(64), [QuarterTurn, QuarterTurn, QuarterTurn, HalfTurn]);
+    /// assert_eq!(chains(17), [QuarterTurn, HalfTurn, None, QuarterTurn]);
+    /// assert_eq!(chains(18), [HalfTurn, None, HalfTurn, None]);
+    /// assert_eq!(HalfTurn.of_chain(64, 0), HalfTurn);
+    /// ```
+    pub fn of_chain(self, n: usize, c: usize) -> Symmetry {
+        use Symmetry::{HalfTurn, None, QuarterTurn};
+        let portfolio = match n % 4 {
+            0 => [QuarterTurn, QuarterTurn, QuarterTurn, HalfTurn],
+            1 => [QuarterTurn, HalfTurn, None, QuarterTurn],
+            _ => [HalfTurn, None, HalfTurn, None],
+        };
+        match self {
+            Symmetry::Auto => portfolio[c % 4],
+            s => s,
+        }
+    }
+}
+
+impl std::fmt::Display for Symmetry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Symmetry {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Symmetry, Error> {
+        Symmetry::ALL.into_iter().find(|m| m.name() == s).ok_or_else(|| Error::InvalidArgument {
+            name: "symmetry",
+            message: format!("unknown symmetry {s:?}; one of {}", Symmetry::ALL.map(Symmetry::name).join(", ")),
+        })
+    }
+}
+
+/// How a set is made of orbits: `order` rotated copies (1, 2 or 4) of `free` representatives,
+/// then the centre if `centre`. Copy `r` of representative `j` is point `r·free + j`, the
+/// representative turned `r · 4/order` quarter turns.
+#[derive(Clone, Copy, Debug)]
+struct Orbits {
+    order: usize,
+    free: usize,
+    centre: bool,
+}
+
+impl Orbits {
+    fn new(symmetry: Symmetry, n: usize) -> Result<Orbits, Error> {
+        let order = match symmetry.resolve(n) {
+            Symmetry::None | Symmetry::Auto => 1,
+            Symmetry::HalfTurn => 2,
+            Symmetry::QuarterTurn => 4,
+        };
+        if n % order > 1 {
+            return Err(Error::InvalidArgument {
+                name: "symmetry",
+                message: format!("{symmetry} needs n mod 4 to be 0 or 1, not {n} (try half-turn or auto)"),
+            });
+        }
+        Ok(Orbits { order, free: n / order, centre: n % order == 1 })
+    }
+
+    /// Quarter turns of copy `r`.
+    fn turns(&self, r: usize) -> u8 {
+        (r * 4 / self.order) as u8
+    }
+
+    /// `p` turned `turns` quarter turns about the centre (a construction: `1 − y` may round).
+    fn turn(p: Point, turns: u8) -> Point {
+        (0..turns % 4).fold(p, |p, _| crate::atlas::symmetry(5, p))
+    }
+
+    /// A direction turned back by `turns` quarter turns: how a representative moves so that its
+    /// copy moves along `d`.
+    fn turn_back(d: (f64, f64), turns: u8) -> (f64, f64) {
+        (0..turns % 4).fold(d, |(x, y), _| (y, -x))
+    }
+
+    /// The whole set from its representatives.
+    fn expand(&self, free: &[Point]) -> Vec<Point> {
+        let mut points = Vec::with_capacity(self.order * free.len() + usize::from(self.centre));
+        for r in 0..self.order {
+            points.extend(free.iter().map(|&p| Orbits::turn(p, self.turns(r))));
+        }
+        if self.centre {
+            points.push(Point::new(0.5, 0.5));
+        }
+        points
+    }
+
+    /// Representatives for a symmetric start from any `start` of the same size: its points in
+    /// the fundamental region (the lower-left quadrant for the quarter-turn, the lower half for
+    /// the half-turn) in order, then the others turned into it, the first `free` of them.
+    fn fold(&self, start: &[Point]) -> Vec<Point> {
+        let inside = |p: Point| p.y < 0.5 && (self.order < 4 || p.x < 0.5);
+        let mut free: Vec<Point> = start.iter().copied().filter(|&p| inside(p)).take(self.free).collect();
+        for &p in start.iter().filter(|&&p| !inside(p)) {
+            if free.len() == self.free {
+                break;
+            }
+            let turned = (1..self.order).map(|r| Orbits::turn(p, self.turns(r))).find(|&q| inside(q));
+            free.push(turned.unwrap_or(p));
+        }
+        free
+    }
+
+    /// The representative a point of the whole set is a copy of, with its copy's quarter turns;
+    /// `None` for the centre, which never moves.
+    fn representative(&self, i: usize) -> Option<(usize, u8)> {
+        (i < self.order * self.free).then(|| (i % self.free, self.turns(i / self.free)))
     }
 }
 
@@ -368,22 +626,26 @@ fn reflect(v: f64) -> f64 {
 /// witness's gap.
 type Moves = Vec<(usize, (f64, f64))>;
 
-/// The value of a set under an exact measure, and its aimed moves.
-fn value_and_moves(points: &[Point], measure: Measure, evaluator: &mut Evaluator) -> (f64, Moves) {
+/// The value of a set under an exact measure, its aimed moves, and the points its half-plane
+/// witness's line is drawn through (none for the star measure).
+fn value_and_moves(points: &[Point], measure: Measure, evaluator: &mut Evaluator) -> (f64, Moves, Vec<Point>) {
     match measure {
         Measure::Star => {
             let s = crate::measures::star::star(points, &crate::progress::Quiet).expect("Quiet never cancels");
-            (s.value, star_moves(points, &s))
+            (s.value, star_moves(points, &s), Vec::new())
         }
         _ => {
             let d = evaluator.evaluate_valid(points);
-            let (on_line, direction) = witness_moves(points, &d);
-            let moves = match direction {
-                Some(direction) => on_line.into_iter().map(|i| (i, direction)).collect(),
-                None => Vec::new(),
-            };
-            (d.value, moves)
+            (d.value, halfplane_moves(points, &d), d.witness.through.to_vec())
         }
+    }
+}
+
+/// The aimed moves of a half-plane witness.
+fn halfplane_moves(points: &[Point], d: &Discrepancy) -> Moves {
+    match witness_moves(points, d) {
+        (on_line, Some(direction)) => on_line.into_iter().map(|i| (i, direction)).collect(),
+        (_, None) => Vec::new(),
     }
 }
 
@@ -409,24 +671,54 @@ fn star_moves(points: &[Point], s: &crate::measures::StarDiscrepancy) -> Moves {
     moves
 }
 
-/// One annealing chain on an exact measure: the best set, its value and the evaluations spent.
+/// One annealing chain on an exact measure from `start` (whole orbits of `orbits`), moving the
+/// orbits' representatives: the best set, its value and the evaluations spent. The schedule
+/// begins at fraction `from` of its way (0: the start; 0.5: a polish with the middle's step and
+/// temperature).
+///
+/// With `quick` (the half-plane measure only), the Metropolis threshold is drawn before the
+/// candidate is evaluated: the candidate is kept exactly when its value is at most
+/// `current − T·ln u`, the same rule as `u < exp(−Δ/T)`. The evaluation then stops as soon as a
+/// line through the last witness's points or the moved points exceeds that bound, and most
+/// rejected moves cost a few centres' sweeps instead of all of them. (Drawing `u` for every
+/// move changes the random stream, so the plain annealing keeps its own, and its results.)
+#[allow(clippy::too_many_arguments)]
 fn anneal(
     start: &[Point],
+    orbits: &Orbits,
     budget: usize,
     seed: u64,
     measure: Measure,
+    from: f64,
+    quick: bool,
     progress: &dyn Progress,
 ) -> Result<(Vec<Point>, f64, usize), Error> {
+    debug_assert!(!quick || measure == Measure::HalfPlane);
     let mut rng = Rng::new(seed);
     let mut evaluator = Evaluator::new();
     let n = start.len();
+    let m = orbits.free;
+    // The aimed moves of the whole set, as moves of representatives.
+    let to_representatives = |moves: Moves| -> Moves {
+        moves
+            .into_iter()
+            .filter_map(|(i, d)| orbits.representative(i).map(|(j, turns)| (j, Orbits::turn_back(d, turns))))
+            .collect()
+    };
+    let mut free: Vec<Point> = start[..m].to_vec();
     let mut current = start.to_vec();
-    let (mut current_value, mut current_moves) = value_and_moves(&current, measure, &mut evaluator);
+    // The current witness's points, which the quick evaluation sweeps first.
+    let (mut current_value, moves, mut current_first) = value_and_moves(&current, measure, &mut evaluator);
+    let mut current_moves = to_representatives(moves);
     let mut spent = 1;
     if !progress.advance(1) {
         return Err(Error::Cancelled);
     }
     let mut best = (current.clone(), current_value);
+    if m == 0 {
+        // Only the centre: nothing moves.
+        return Ok((best.0, best.1, spent));
+    }
     // Steps and temperatures in units of the grid spacing and of the discrepancy scale.
     let spacing = 1.0 / (n as f64).sqrt();
     let (step_start, step_end) = (0.5 * spacing, 0.002 * spacing);
@@ -436,40 +728,62 @@ fn anneal(
     let scale = if measure == Measure::Star { 10.0 } else { 1.0 };
     let (temperature_start, temperature_end) = (scale * 0.02 / (n as f64).sqrt(), scale * 1e-6);
     let mut since_improvement = 0;
-    let mut candidate = current.clone();
+    let mut candidate_free = free.clone();
+    let mut first: Vec<Point> = Vec::new();
     while spent < budget {
-        let t = spent as f64 / budget as f64;
+        let t = from + (1.0 - from) * spent as f64 / budget as f64;
         let step = step_start * (step_end / step_start).powf(t);
         let temperature = temperature_start * (temperature_end / temperature_start).powf(t);
-        candidate.clone_from(&current);
+        candidate_free.clone_from(&free);
+        let moved;
         if let (false, true) = (current_moves.is_empty(), rng.unit() < 0.7) {
             // Push a point of the witness across its boundary, with some sideways jitter.
             let (i, direction) = current_moves[rng.below(current_moves.len() as u64) as usize];
             let along = step * (0.25 + rng.unit());
             let sideways = step * (rng.unit() - 0.5);
-            let p = candidate[i];
-            candidate[i] = Point::new(
+            let p = candidate_free[i];
+            candidate_free[i] = Point::new(
                 reflect(p.x + direction.0 * along - direction.1 * sideways),
                 reflect(p.y + direction.1 * along + direction.0 * sideways),
             );
+            moved = i;
         } else {
-            let i = rng.below(n as u64) as usize;
-            let p = candidate[i];
-            candidate[i] = Point::new(
+            let i = rng.below(m as u64) as usize;
+            let p = candidate_free[i];
+            candidate_free[i] = Point::new(
                 reflect(p.x + step * (2.0 * rng.unit() - 1.0)),
                 reflect(p.y + step * (2.0 * rng.unit() - 1.0)),
             );
+            moved = i;
         }
-        let (value, moves) = value_and_moves(&candidate, measure, &mut evaluator);
+        let candidate = if orbits.order == 1 { candidate_free.clone() } else { orbits.expand(&candidate_free) };
+        // The candidate's value and moves, or `None` when it is rejected without them.
+        let (evaluated, keep) = if quick {
+            let bound = current_value - temperature * rng.unit().ln();
+            first.clone_from(&current_first);
+            first.extend((0..orbits.order).map(|r| candidate[r * m + moved]));
+            match evaluator.evaluate_valid_unless_above(&candidate, bound, &first) {
+                Some(d) => {
+                    let keep = d.value <= bound;
+                    (Some((d.value, halfplane_moves(&candidate, &d), d.witness.through.to_vec())), keep)
+                }
+                None => (None, false),
+            }
+        } else {
+            let (value, moves, witness) = value_and_moves(&candidate, measure, &mut evaluator);
+            let delta = value - current_value;
+            (Some((value, moves, witness)), delta <= 0.0 || rng.unit() < (-delta / temperature).exp())
+        };
         spent += 1;
         if !progress.advance(1) {
             return Err(Error::Cancelled);
         }
-        let delta = value - current_value;
-        if delta <= 0.0 || rng.unit() < (-delta / temperature).exp() {
-            std::mem::swap(&mut current, &mut candidate);
+        if let (Some((value, moves, witness)), true) = (evaluated, keep) {
+            std::mem::swap(&mut free, &mut candidate_free);
+            current = candidate;
             current_value = value;
-            current_moves = moves;
+            current_moves = to_representatives(moves);
+            current_first = witness;
         }
         if current_value < best.1 {
             best = (current.clone(), current_value);
@@ -479,7 +793,9 @@ fn anneal(
             if since_improvement > 2000 {
                 // Stalled: go back to the best set.
                 current.clone_from(&best.0);
-                (current_value, current_moves) = value_and_moves(&current, measure, &mut evaluator);
+                free.copy_from_slice(&best.0[..m]);
+                let (value, moves, witness) = value_and_moves(&current, measure, &mut evaluator);
+                (current_value, current_moves, current_first) = (value, to_representatives(moves), witness);
                 since_improvement = 0;
             }
         }
@@ -576,12 +892,25 @@ mod tests {
         assert_eq!(BestOf { candidates: 100, ..search }.run(&stop), Err(Error::Cancelled));
         let start = generate(Kind::Random, 8, 0).unwrap();
         assert_eq!(
-            Optimize { evaluations: 100, seed: 0, threads: None, measure: Measure::HalfPlane }.run(&start, &stop),
+            Optimize {
+                evaluations: 100,
+                seed: 0,
+                threads: None,
+                measure: Measure::HalfPlane,
+                symmetry: Symmetry::None
+            }
+            .run(&start, &stop),
             Err(Error::Cancelled)
         );
-        assert!(Optimize { evaluations: 0, seed: 0, threads: None, measure: Measure::HalfPlane }
-            .run(&start, &Quiet)
-            .is_err());
+        assert!(Optimize {
+            evaluations: 0,
+            seed: 0,
+            threads: None,
+            measure: Measure::HalfPlane,
+            symmetry: Symmetry::None
+        }
+        .run(&start, &Quiet)
+        .is_err());
     }
 
     #[test]
@@ -596,9 +925,15 @@ mod tests {
             Point::new(1.0, 1.0),
         ])
         .unwrap();
-        let found = Optimize { evaluations: 300, seed: 1, threads: None, measure: Measure::HalfPlane }
-            .run(&start, &Quiet)
-            .unwrap();
+        let found = Optimize {
+            evaluations: 300,
+            seed: 1,
+            threads: None,
+            measure: Measure::HalfPlane,
+            symmetry: Symmetry::None,
+        }
+        .run(&start, &Quiet)
+        .unwrap();
         let set = SampleSet::new(found.points.clone()).expect("a valid sample set");
         assert_eq!(brute::discrepancy(&set), found.discrepancy);
     }
@@ -622,24 +957,167 @@ mod tests {
 
     #[test]
     fn optimize_improves_on_its_start_by_an_independent_count_whatever_the_threads() {
-        let start = generate(Kind::Random, 12, 3).unwrap();
-        let optimize = |threads| {
-            Optimize { evaluations: 400, seed: 7, threads: Some(threads), measure: Measure::HalfPlane }
-                .run(&start, &Quiet)
+        // The plain annealing, then the symmetric portfolio on the small kernel (16, 19 points)
+        // and on the sweep (70).
+        for (n, symmetry, factor) in
+            [(12, Symmetry::None, 0.8), (16, Symmetry::Auto, 1.0), (19, Symmetry::Auto, 1.0), (70, Symmetry::Auto, 1.0)]
+        {
+            let start = generate(Kind::Random, n, 3).unwrap();
+            let optimize = |threads| {
+                Optimize { evaluations: 400, seed: 7, threads: Some(threads), measure: Measure::HalfPlane, symmetry }
+                    .run(&start, &Quiet)
+                    .unwrap()
+            };
+            let a = optimize(1);
+            assert_eq!(a, optimize(2));
+            assert_eq!(a.evaluations, 400);
+            // The brute-force oracle, not the optimiser's own evaluator, judges the improvement.
+            let before = brute::discrepancy(&start);
+            let after = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap());
+            assert_eq!(after, a.discrepancy, "n = {n}: the reported result is the brute force's, bit for bit");
+            assert!(
+                after.value < factor * before.value,
+                "n = {n}: {} should be below {factor} × the random start's {}",
+                after.value,
+                before.value
+            );
+        }
+    }
+
+    /// The set as a sorted list, for comparing sets as multisets.
+    fn sorted(points: &[Point]) -> Vec<(f64, f64)> {
+        let mut v: Vec<(f64, f64)> = points.iter().map(|p| (p.x, p.y)).collect();
+        v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        v
+    }
+
+    /// Whether turning `points` by `turns` quarter turns gives the same set, to within `tolerance`
+    /// per coordinate (`1 − y` rounds for coordinates below ½).
+    fn invariant(points: &[Point], turns: u8, tolerance: f64) -> bool {
+        let turned: Vec<Point> = points.iter().map(|&p| Orbits::turn(p, turns)).collect();
+        sorted(points)
+            .iter()
+            .zip(sorted(&turned))
+            .all(|(a, b)| (a.0 - b.0).abs() <= tolerance && (a.1 - b.1).abs() <= tolerance)
+    }
+
+    #[test]
+    fn orbits_are_whole_orbits_of_their_rotation_and_the_grid_folds_to_itself() {
+        // Dyadic coordinates turn exactly, so the sets must be invariant exactly.
+        for n in [1usize, 4, 5, 16, 17, 18, 19, 30, 33] {
+            let start: Vec<Point> = generate(Kind::Jittered, n, 3)
                 .unwrap()
-        };
-        let a = optimize(1);
-        assert_eq!(a, optimize(2));
-        assert_eq!(a.evaluations, 400);
-        // The brute-force oracle, not the optimiser's own evaluator, judges the improvement.
-        let before = brute::discrepancy(&start);
-        let after = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap());
-        assert_eq!(after, a.discrepancy, "the reported result is the brute force's, bit for bit");
-        assert!(
-            after.value < 0.8 * before.value,
-            "{} should be well below the random start's {}",
-            after.value,
-            before.value
-        );
+                .points()
+                .iter()
+                .map(|p| Point::new((p.x * 64.0).floor() / 64.0, (p.y * 64.0).floor() / 64.0))
+                .collect();
+            let orbits = Orbits::new(Symmetry::Auto, n).unwrap();
+            let set = orbits.expand(&orbits.fold(&start));
+            assert_eq!(set.len(), n);
+            let turns = (4 / orbits.order) as u8;
+            assert!(invariant(&set, turns, 0.0), "n = {n}: not invariant under {turns} quarter turns");
+            assert_eq!(orbits.order, if n % 4 <= 1 { 4 } else { 2 }, "n = {n}");
+            assert_eq!(orbits.centre, n % 2 == 1, "n = {n}");
+        }
+        // The 4×4 grid is invariant under the quarter-turn: folding it gives it back.
+        let grid = generate(Kind::Grid, 16, 0).unwrap();
+        let orbits = Orbits::new(Symmetry::QuarterTurn, 16).unwrap();
+        assert_eq!(sorted(&orbits.expand(&orbits.fold(grid.points()))), sorted(grid.points()));
+    }
+
+    #[test]
+    fn a_symmetric_chain_keeps_its_rotation_and_reports_the_oracle_value() {
+        for (n, symmetry) in [
+            (16, Symmetry::QuarterTurn),
+            (17, Symmetry::QuarterTurn),
+            (18, Symmetry::HalfTurn),
+            (72, Symmetry::QuarterTurn),
+        ] {
+            let orbits = Orbits::new(symmetry, n).unwrap();
+            let start = orbits.expand(&orbits.fold(generate(Kind::Cmj, n, 1).unwrap().points()));
+            let (points, value, spent) =
+                anneal(&start, &orbits, 300, 9, Measure::HalfPlane, 0.0, true, &Quiet).unwrap();
+            assert_eq!(spent, 300);
+            assert!(invariant(&points, (4 / orbits.order) as u8, 1e-15), "n = {n}");
+            let oracle = brute::discrepancy(&SampleSet::new(points).unwrap());
+            assert_eq!(oracle.value, value, "n = {n}: the chain's value is the oracle's");
+            assert!(value <= brute::discrepancy(&SampleSet::new(start).unwrap()).value);
+        }
+    }
+
+    #[test]
+    fn the_quick_evaluation_is_the_full_one_or_a_true_rejection() {
+        // The small kernel (up to 64 distinct points) and the sweep, on generic and degenerate sets:
+        // a grid (collinear rows, concurrent diagonals), duplicates, points on the pixel's edges,
+        // and coordinates of 1e-300.
+        let mut sets: Vec<Vec<Point>> = vec![
+            generate(Kind::Random, 20, 1).unwrap().into_points(),
+            generate(Kind::Random, 100, 2).unwrap().into_points(),
+            generate(Kind::Grid, 100, 0).unwrap().into_points(),
+            generate(Kind::Grid, 25, 0).unwrap().into_points(),
+        ];
+        let mut edges = generate(Kind::Jittered, 30, 4).unwrap().into_points();
+        edges.extend([Point::new(0.0, 0.3), Point::new(1.0, 0.7), Point::new(0.4, 1.0), Point::new(0.0, 0.0)]);
+        let duplicates = edges[..5].to_vec();
+        edges.extend(duplicates);
+        sets.push(edges);
+        let mut tiny = generate(Kind::Random, 70, 5).unwrap().into_points();
+        tiny.extend([Point::new(1e-300, 2e-300), Point::new(3e-300, 1e-300), Point::new(0.0, 5e-324)]);
+        sets.push(tiny);
+        let mut evaluator = Evaluator::new();
+        let mut rng = Rng::new(11);
+        let (mut rejected, mut full) = (0, 0);
+        for points in &sets {
+            let oracle = brute::discrepancy(&SampleSet::new(points.clone()).unwrap());
+            let d = oracle.value;
+            for bound in [0.0, 0.5 * d, d - 1e-9, d, d + 1e-9, f64::INFINITY] {
+                for first in [
+                    oracle.witness.through.to_vec(),
+                    (0..3).map(|_| points[rng.below(points.len() as u64) as usize]).collect(),
+                    vec![Point::new(0.123456, 0.654321)],
+                    Vec::new(),
+                ] {
+                    match evaluator.evaluate_valid_unless_above(points, bound, &first) {
+                        Some(quick) => {
+                            assert_eq!(quick, oracle, "bound {bound}: the full value, bit for bit");
+                            full += 1;
+                        }
+                        None => {
+                            assert!(d > bound - 1e-12, "rejected at {bound}, but D = {d}");
+                            rejected += 1;
+                        }
+                    }
+                }
+                if bound >= d + 1e-9 {
+                    assert!(evaluator.evaluate_valid_unless_above(points, bound, &oracle.witness.through).is_some());
+                }
+            }
+            // Through the witness's own points, anything below D is rejected.
+            assert!(evaluator.evaluate_valid_unless_above(points, 0.9 * d, &oracle.witness.through).is_none());
+        }
+        assert!(rejected > 0 && full > 0);
+    }
+
+    #[test]
+    fn symmetries_are_checked_against_the_measure_and_the_size() {
+        let optimize = |symmetry, measure| Optimize { evaluations: 200, seed: 3, threads: None, measure, symmetry };
+        let start = generate(Kind::Jittered, 18, 0).unwrap();
+        assert!(matches!(
+            optimize(Symmetry::QuarterTurn, Measure::HalfPlane).run(&start, &Quiet),
+            Err(Error::InvalidArgument { name: "symmetry", .. })
+        ));
+        assert!(optimize(Symmetry::QuarterTurn, Measure::HalfPlane).check(18).is_err());
+        assert!(optimize(Symmetry::Auto, Measure::HalfPlane).check(18).is_ok());
+        assert!(matches!(
+            optimize(Symmetry::HalfTurn, Measure::Star).check(18),
+            Err(Error::InvalidArgument { name: "symmetry", .. })
+        ));
+        // Auto is the plain annealing for a measure rotations change, bit for bit.
+        let star = |symmetry| optimize(symmetry, Measure::Star).run(&start, &Quiet).unwrap();
+        assert_eq!(star(Symmetry::Auto), star(Symmetry::None));
+        for s in Symmetry::ALL {
+            assert_eq!(s.name().parse::<Symmetry>().unwrap(), s);
+        }
+        assert!(matches!("rotate".parse::<Symmetry>(), Err(Error::InvalidArgument { name: "symmetry", .. })));
     }
 }

@@ -620,6 +620,21 @@ fn parse_measure(method: &str) -> PyResult<Measure> {
     method.parse().map_err(|e| PyValueError::new_err(format!("method: {e}")))
 }
 
+fn parse_symmetry(symmetry: &str) -> PyResult<jaggies::search::Symmetry> {
+    symmetry.parse().map_err(python_error)
+}
+
+/// An optimisation's settings from the Python arguments, on the current pool.
+fn optimizer(evaluations: usize, seed: u64, measure: &str, symmetry: &str) -> PyResult<Optimize> {
+    Ok(Optimize {
+        evaluations,
+        seed,
+        threads: None,
+        measure: parse_measure(measure)?,
+        symmetry: parse_symmetry(symmetry)?,
+    })
+}
+
 /// `n` points of a pattern, as an `(n, 2)` array.
 #[pyfunction]
 fn sample<'py>(py: Python<'py>, kind: &str, n: usize, seed: u64) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -733,7 +748,8 @@ fn search_candidate<'py>(
 
 /// Simulated annealing on the exact discrepancy from `start`: `(points, result)`.
 #[pyfunction]
-#[pyo3(signature = (start, evaluations, seed, workers, progress, measure="halfplane"))]
+#[pyo3(signature = (start, evaluations, seed, workers, progress, measure="halfplane", symmetry="auto"))]
+#[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn optimize<'py>(
     py: Python<'py>,
     start: &Bound<'py, PyAny>,
@@ -742,31 +758,35 @@ fn optimize<'py>(
     workers: Option<i64>,
     progress: Option<&Bound<'py, PyAny>>,
     measure: &str,
+    symmetry: &str,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
-    let measure = parse_measure(measure)?;
+    let optimize = Optimize { threads: threads(workers)?, ..optimizer(evaluations, seed, measure, symmetry)? };
     let set = sample_set("start", start)?;
-    let optimize = Optimize { evaluations, seed, threads: threads(workers)?, measure };
     let begin = Instant::now();
     let found = run(py, true, progress, |p| optimize.run(&set, p))?;
     let points = points_array(py, &found.points);
     Ok((points, found_result(found, begin.elapsed().as_secs_f64())))
 }
 
-/// The chains of an optimisation run with these settings (for splitting it over tasks).
+/// The chains of an optimisation run with these settings (for splitting it over tasks), the
+/// settings checked first (against a start of `n` points when given).
 #[pyfunction]
-#[pyo3(signature = (evaluations, seed, measure="halfplane"))]
-fn optimize_chains(evaluations: usize, seed: u64, measure: &str) -> PyResult<usize> {
+#[pyo3(signature = (evaluations, seed, measure="halfplane", symmetry="auto", n=None))]
+fn optimize_chains(evaluations: usize, seed: u64, measure: &str, symmetry: &str, n: Option<usize>) -> PyResult<usize> {
     if evaluations == 0 {
         return Err(PyValueError::new_err("evaluations: at least one evaluation"));
     }
-    let optimize = Optimize { evaluations, seed, threads: None, measure: parse_measure(measure)? };
+    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
+    if let Some(n) = n {
+        optimize.check(n).map_err(python_error)?;
+    }
     Ok(optimize.chains())
 }
 
 /// Chain `chain` of an optimisation run from `start`, on the calling thread: `(points, value,
 /// evaluations)`.
 #[pyfunction]
-#[pyo3(signature = (start, evaluations, seed, chain, measure="halfplane"))]
+#[pyo3(signature = (start, evaluations, seed, chain, measure="halfplane", symmetry="auto"))]
 fn optimize_chain<'py>(
     py: Python<'py>,
     start: &Bound<'py, PyAny>,
@@ -774,10 +794,10 @@ fn optimize_chain<'py>(
     seed: u64,
     chain: usize,
     measure: &str,
+    symmetry: &str,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, usize)> {
-    let measure = parse_measure(measure)?;
+    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
     let set = sample_set("start", start)?;
-    let optimize = Optimize { evaluations, seed, threads: None, measure };
     let found = run(py, true, None, |p| optimize.chain(&set, chain, p))?;
     Ok((points_array(py, &found.points), found.value, found.evaluations))
 }
@@ -785,7 +805,7 @@ fn optimize_chain<'py>(
 /// The result of an optimisation run from its chains, in order: `(points, result)`, as
 /// [`optimize`] returns.
 #[pyfunction]
-#[pyo3(signature = (evaluations, seed, chains, seconds, measure="halfplane"))]
+#[pyo3(signature = (evaluations, seed, chains, seconds, measure="halfplane", symmetry="auto"))]
 fn optimize_best<'py>(
     py: Python<'py>,
     evaluations: usize,
@@ -793,8 +813,9 @@ fn optimize_best<'py>(
     chains: Vec<(Bound<'py, PyAny>, f64, usize)>,
     seconds: f64,
     measure: &str,
+    symmetry: &str,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
-    let optimize = Optimize { evaluations, seed, threads: None, measure: parse_measure(measure)? };
+    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
     let chains = chains
         .into_iter()
         .enumerate()
@@ -806,6 +827,95 @@ fn optimize_best<'py>(
     let found = optimize.best_of_chains(chains).map_err(python_error)?;
     let points = points_array(py, &found.points);
     Ok((points, found_result(found, seconds)))
+}
+
+/// The budget of an atlas build, its settings checked for `n` points (what `Optimize` would
+/// refuse is refused here, before any work).
+fn atlas_budget(
+    n: usize,
+    evaluations: usize,
+    seed: u64,
+    measure: &str,
+    symmetry: &str,
+) -> PyResult<jaggies::atlas::Budget> {
+    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
+    jaggies::sampling::check_points(n).map_err(python_error)?;
+    optimize.check(n).map_err(python_error)?;
+    Ok(jaggies::atlas::Budget { evaluations, seed, measure: optimize.measure, symmetry: optimize.symmetry })
+}
+
+/// Whether an atlas build must search size `n`: false when `existing` (the text of the entry
+/// file `name`, if there is one) came from this same build. The settings are checked for `n`,
+/// and an existing entry must be an entry of this measure and size whose claims hold exactly:
+/// a `ValueError` naming the file and line otherwise.
+#[pyfunction]
+#[pyo3(signature = (n, evaluations, seed, measure, symmetry, name, existing=None))]
+fn atlas_plan(
+    n: usize,
+    evaluations: usize,
+    seed: u64,
+    measure: &str,
+    symmetry: &str,
+    name: &str,
+    existing: Option<&str>,
+) -> PyResult<bool> {
+    let budget = atlas_budget(n, evaluations, seed, measure, symmetry)?;
+    let Some(text) = existing else { return Ok(true) };
+    let entry = atlas_entry(name, text)?;
+    if entry.measure != budget.measure || entry.n() != n {
+        return Err(PyValueError::new_err(format!(
+            "{name}: an entry of {} with n = {}, not of {} with n = {n}",
+            entry.measure,
+            entry.n(),
+            budget.measure
+        )));
+    }
+    Ok(!budget.made(&entry))
+}
+
+/// An entry's text parsed and its claims verified exactly, or a `ValueError` naming `name`.
+fn atlas_entry(name: &str, text: &str) -> PyResult<jaggies::atlas::Entry> {
+    let fail = |e: jaggies::atlas::EntryError| PyValueError::new_err(format!("{name}: {e}"));
+    let entry = jaggies::atlas::Entry::parse(text).map_err(fail)?;
+    entry.verify().map_err(fail)?;
+    Ok(entry)
+}
+
+/// The entry an atlas build finds for `n` points (`jaggies atlas build --sizes n`, bit for bit),
+/// as the text of its file; without the GIL, on `workers` threads (-1 or None: all cores). The entry
+/// never depends on them.
+#[pyfunction]
+#[pyo3(signature = (n, evaluations, seed, measure, symmetry, workers))]
+fn atlas_search(
+    py: Python<'_>,
+    n: usize,
+    evaluations: usize,
+    seed: u64,
+    measure: &str,
+    symmetry: &str,
+    workers: Option<i64>,
+) -> PyResult<String> {
+    let budget = atlas_budget(n, evaluations, seed, measure, symmetry)?;
+    let threads = threads(workers)?;
+    let entry = run(py, true, None, |p| jaggies::parallel::with_threads(threads, || budget.search(n, p))?)?;
+    Ok(entry.to_text())
+}
+
+/// The value an entry text claims (checked exactly).
+#[pyfunction]
+fn atlas_value(text: &str) -> PyResult<f64> {
+    Ok(atlas_entry("entry", text)?.value)
+}
+
+/// Whether the entry text `new` is strictly better than the entry text `old` (exactly, for the
+/// exact measures): when an atlas build replaces `old`.
+#[pyfunction]
+fn atlas_improves(new: &str, old: &str) -> PyResult<bool> {
+    let (new, old) = (atlas_entry("new", new)?, atlas_entry("old", old)?);
+    if (new.measure, new.n()) != (old.measure, old.n()) {
+        return Err(PyValueError::new_err("new, old: entries of different measures or sizes"));
+    }
+    Ok(new.improves_on(&old))
 }
 
 /// The exact half-plane discrepancy, reusing its buffers across calls: the fastest way to measure
@@ -1077,6 +1187,10 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(partial, m)?,
         wrap_pyfunction!(merge, m)?,
         wrap_pyfunction!(optimize, m)?,
+        wrap_pyfunction!(atlas_plan, m)?,
+        wrap_pyfunction!(atlas_search, m)?,
+        wrap_pyfunction!(atlas_improves, m)?,
+        wrap_pyfunction!(atlas_value, m)?,
         wrap_pyfunction!(_panic_for_tests, m)?,
     ] {
         m.add_function(f)?;

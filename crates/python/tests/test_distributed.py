@@ -183,13 +183,24 @@ def test_a_bad_search_is_refused_before_anything_is_submitted(client):
         jd.search("jittered", 16, 0, client=client)
 
 
-@pytest.mark.parametrize("measure, evaluations", [("halfplane", 203), ("star", 90), ("l2-star", 40)])
-def test_an_optimisation_split_over_the_cluster_is_the_local_one(client, measure, evaluations):
+@pytest.mark.parametrize(
+    "measure, evaluations, symmetry",
+    [
+        ("halfplane", 203, "auto"),
+        ("halfplane", 203, "none"),
+        ("halfplane", 150, "quarter-turn"),
+        ("star", 90, "auto"),
+        ("l2-star", 40, "auto"),
+    ],
+)
+def test_an_optimisation_split_over_the_cluster_is_the_local_one(client, measure, evaluations, symmetry):
     from jaggies import distributed as jd
 
     start = jaggies.sample("random", 12, seed=4)
-    points, result = jd.optimize(start, evaluations, seed=9, measure=measure, client=client)
-    local_points, local = jaggies.optimize(start=start, evaluations=evaluations, seed=9, measure=measure)
+    points, result = jd.optimize(start, evaluations, seed=9, measure=measure, symmetry=symmetry, client=client)
+    local_points, local = jaggies.optimize(
+        start=start, evaluations=evaluations, seed=9, measure=measure, symmetry=symmetry
+    )
     assert np.array_equal(points, local_points)
     assert result.value == local.value and result.evaluations == local.evaluations == evaluations
     assert without_time(result.to_dict()) == without_time(local.to_dict())
@@ -205,4 +216,78 @@ def test_a_bad_optimisation_is_refused_before_anything_is_submitted(client):
         jd.optimize(jaggies.sample("random", 8, seed=1), 10, measure="nope", client=client)
     with pytest.raises(ValueError, match="y = 2 is outside the pixel"):
         jd.optimize(np.array([[0.5, 2.0]]), 10, client=client)
+    with pytest.raises(ValueError, match="n mod 4"):
+        jd.optimize(jaggies.sample("random", 10, seed=1), 10, symmetry="quarter-turn", client=client)
+    with pytest.raises(ValueError, match="unknown symmetry"):
+        jd.optimize(jaggies.sample("random", 8, seed=1), 10, symmetry="mirror", client=client)
+    with pytest.raises(ValueError, match="rotations"):
+        jd.optimize(jaggies.sample("random", 8, seed=1), 10, measure="star", symmetry="half-turn", client=client)
+    assert len(client.who_has()) == before
+
+
+def test_an_atlas_build_on_the_cluster_writes_the_command_line_entries(client, cli, tmp_path):
+    from jaggies import distributed as jd
+
+    ours, theirs = tmp_path / "ours", tmp_path / "theirs"
+    sizes = [3, 8, 12]
+    records = jd.atlas_build(str(ours), sizes, 1500, seed=1, client=client)
+    assert [(r["n"], r["outcome"]) for r in records] == [(3, "better"), (8, "better"), (12, "better")]
+    code, _, err = run_cli(cli, "atlas", "build", "--dir", str(theirs), "--sizes", "3,8,12", "--budget", "1500", "--seed", "1")
+    assert code == 0, err
+    for n in sizes:
+        name = f"halfplane/n{n:03d}.txt"
+        assert (ours / name).read_text() == (theirs / name).read_text(), name
+    # The command line's exact check accepts what the cluster wrote.
+    code, _, err = run_cli(cli, "atlas", "check", "--dir", str(ours))
+    assert code == 0, err
+    # The same build again is skipped: nothing is submitted.
+    again = jd.atlas_build(str(ours), sizes, 1500, seed=1, client=client)
+    assert [r["outcome"] for r in again] == ["skipped"] * 3
+    assert [r["value"] for r in again] == [r["value"] for r in records]
+
+
+def test_an_atlas_build_replaces_through_a_symlink_keeping_the_mode(client, tmp_path):
+    from jaggies import distributed as jd
+
+    atlas = tmp_path / "atlas"
+    weak = jd.atlas_build(str(atlas), [12], 20, seed=1, client=client)[0]
+    # The entry becomes a symlink to a file of mode 0640 elsewhere.
+    elsewhere = tmp_path / "elsewhere.txt"
+    entry = atlas / "halfplane" / "n012.txt"
+    elsewhere.write_text(entry.read_text())
+    os.chmod(elsewhere, 0o640)
+    entry.unlink()
+    entry.symlink_to(elsewhere)
+    strong = jd.atlas_build(str(atlas), [12], 3000, seed=1, client=client)[0]
+    assert strong["outcome"] == "better" and strong["previous"] == weak["value"] and strong["value"] < weak["value"]
+    assert entry.is_symlink() and os.stat(elsewhere).st_mode & 0o777 == 0o640
+    assert jaggies.discrepancy(np.loadtxt(elsewhere)) == strong["value"]
+    assert not [p for p in (atlas / "halfplane").iterdir() if p.name.startswith(".jaggies-")]
+    # A worse or equal search keeps the entry: never replaced by anything but a strictly better one.
+    kept = jd.atlas_build(str(atlas), [12], 20, seed=1, client=client)[0]
+    assert kept["outcome"] == "kept" and kept["value"] == strong["value"]
+
+
+def test_a_bad_atlas_build_is_refused_before_anything_is_submitted(client, tmp_path):
+    from jaggies import distributed as jd
+
+    atlas = tmp_path / "atlas"
+    (atlas / "halfplane").mkdir(parents=True)
+    entry = atlas / "halfplane" / "n005.txt"
+    jd.atlas_build(str(atlas), [5], 30, seed=1, client=client)
+    edited = entry.read_text().replace("# value: 0.", "# value: 0.0", 1)
+    entry.write_text(edited)
+    before = settled_keys(client)
+    with pytest.raises(ValueError, match="n005.txt"):
+        jd.atlas_build(str(atlas), [5], 30, seed=2, client=client)
+    with pytest.raises(ValueError, match="n mod 4"):
+        jd.atlas_build(str(atlas), [6], 30, symmetry="quarter-turn", client=client)
+    with pytest.raises(ValueError, match="at least one"):
+        jd.atlas_build(str(atlas), [0], 30, client=client)
+    with pytest.raises(ValueError, match="evaluations"):
+        jd.atlas_build(str(atlas), [7], 0, client=client)
+    fifo = atlas / "halfplane" / "n009.txt"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError, match="not a regular file"):
+        jd.atlas_build(str(atlas), [9], 30, client=client)
     assert len(client.who_has()) == before

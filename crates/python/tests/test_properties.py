@@ -4,6 +4,7 @@ sets, bit for bit, for every algorithm, generator, search and optimisation."""
 import json
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, given, settings, seed
 from hypothesis import strategies as st
 
@@ -93,6 +94,18 @@ def test_optimize_equals_the_command_line(cli, tmp_path):
     assert code == 0, err
     _, result = jaggies.optimize(start=start, evaluations=200, seed=9)
     assert result.to_dict()["points"] == json.loads(out)["points"]
+    # Every symmetry, the same through both front ends; a refused one is a ValueError and exit 2.
+    for symmetry in ["none", "half-turn", "quarter-turn"]:
+        code, out, err = run_cli(
+            cli, "optimize", "-n", "12", "--kind", "cmj", "--evaluations", "300", "--seed", "5", "--symmetry", symmetry, "--json"
+        )
+        assert code == 0, err
+        _, result = jaggies.optimize(12, kind="cmj", evaluations=300, seed=5, symmetry=symmetry)
+        assert result.to_dict()["points"] == json.loads(out)["points"], symmetry
+    code, _, err = run_cli(cli, "optimize", "-n", "10", "--kind", "cmj", "--evaluations", "30", "--symmetry", "quarter-turn")
+    assert code == 2 and "n mod 4" in err
+    with pytest.raises(ValueError, match="n mod 4"):
+        jaggies.optimize(10, kind="cmj", evaluations=30, symmetry="quarter-turn")
 
 
 def test_results_do_not_depend_on_workers():

@@ -33,8 +33,7 @@ pub const SIZES: [usize; 70] = {
     sizes
 };
 
-/// Candidates of the starting best-of-K search.
-pub const START_CANDIDATES: usize = 256;
+pub use jaggies::atlas::{Budget, START_CANDIDATES};
 
 /// The embedded entry for `measure` and `n`, if the atlas has one.
 pub fn embedded(measure: Measure, n: usize) -> Option<Result<Entry, EntryError>> {
@@ -159,72 +158,15 @@ pub enum Built {
     },
 }
 
-/// How [`build`] searches.
-#[derive(Clone, Copy, Debug)]
-pub struct Budget {
-    /// Exact evaluations of the optimiser, per size.
-    pub evaluations: usize,
-    /// Seed of the start and of the optimiser.
-    pub seed: u64,
-    /// The measure.
-    pub measure: Measure,
-}
-
-impl Budget {
-    fn method(&self) -> String {
-        // What `Optimize` does for the measure: annealing for the exact ones, descent otherwise.
-        let optimiser =
-            if self.measure.is_smooth() { "projected Adam descent" } else { "simulated annealing, 4 chains" };
-        format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser})")
-    }
-
-    fn spent(&self) -> String {
-        format!("{START_CANDIDATES} + {} evaluations", self.evaluations)
-    }
-}
-
 /// Builds the entry for `n`: skipped if the entry in `dir` came from the same method, budget and
 /// seed (so a rerun resumes), else searched and compared with it.
 pub fn build(dir: &Path, n: usize, budget: &Budget, progress: &dyn Progress) -> Result<Built, Error> {
     // An entry that is not what it claims is refused, not compared with.
     let existing = verified(read(dir, budget.measure, n), budget.measure, n)?;
-    if let Some(entry) = &existing {
-        if entry.method.contains(&budget.method()) && entry.budget == budget.spent() && entry.seed == budget.seed {
-            return Ok(Built::Skipped { entry: entry.clone() });
-        }
+    if let Some(entry) = existing.as_ref().filter(|e| budget.made(e)) {
+        return Ok(Built::Skipped { entry: entry.clone() });
     }
-    let start = BestOf {
-        kind: Kind::Cmj,
-        n,
-        candidates: START_CANDIDATES,
-        seed: budget.seed,
-        threads: None,
-        measure: budget.measure,
-    }
-    .run(progress)?;
-    let start = jaggies::SampleSet::new(start.points)?;
-    let found = Optimize { evaluations: budget.evaluations, seed: budget.seed, threads: None, measure: budget.measure }
-        .run(&start, progress)?;
-    let command = format!(
-        "jaggies atlas build --measure {} --sizes {n} --budget {} --seed {}",
-        budget.measure, budget.evaluations, budget.seed
-    );
-    // The entry's claims are a fresh evaluation of exactly the points written.
-    let mut entry =
-        Entry::new(found.points, budget.measure, budget.method(), budget.spent(), budget.seed, command.clone())?;
-    // The grid is optimal or nearly so for the smallest sizes, where annealing from random starts
-    // may not reach it: an entry is never worse than the grid.
-    let grid = Entry::new(
-        generate(Kind::Grid, n, 0)?.into_points(),
-        budget.measure,
-        format!("the grid (better than {})", budget.method()),
-        budget.spent(),
-        budget.seed,
-        command,
-    )?;
-    if grid.improves_on(&entry) {
-        entry = grid;
-    }
+    let entry = budget.search(n, progress)?;
     Ok(match existing {
         Some(previous) if !entry.improves_on(&previous) => Built::Kept { found: entry.value, entry: previous },
         previous => Built::Better { previous: previous.map(|p| p.value), entry },
@@ -401,7 +343,7 @@ impl Report {
         };
         let axis = if normalised { "c" } else { self.measure.name() };
         crate::figures::painter::draw_figure(format, loglog::WIDTH + 260.0, loglog::HEIGHT, |p| {
-            loglog::draw(p, &title, axis, &series)
+            loglog::draw_scaled(p, &title, axis, &series, if normalised { 0.75 } else { 0.0 })
         })
     }
 }
@@ -599,8 +541,14 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
             BestOf { kind: Kind::Cmj, n, candidates: START_CANDIDATES, seed, threads: None, measure: budget.measure }
                 .run(progress)?;
         let start = jaggies::SampleSet::new(start.points)?;
-        let found = Optimize { evaluations: budget.evaluations, seed, threads: None, measure: budget.measure }
-            .run(&start, progress)?;
+        let found = Optimize {
+            evaluations: budget.evaluations,
+            seed,
+            threads: None,
+            measure: budget.measure,
+            symmetry: budget.symmetry,
+        }
+        .run(&start, progress)?;
         add(&found.points, &format!("run {run} (seed {seed})"), &mut members)?;
     }
     // Small sets have few distinct near-optimal neighbours among optima (the 1-point optimum is
@@ -620,6 +568,10 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
             })
             .collect();
         let (m, _) = member(moved, budget.measure, format!("a perturbation of the atlas entry (step {step:.2e})"))?;
+        let sorted = in_order(&m.points);
+        if members.iter().any(|o| in_order(&o.points) == sorted) {
+            continue;
+        }
         if m.value <= limit {
             members.push(m);
         } else if tries % 50 == 0 {
@@ -645,7 +597,7 @@ pub fn check_pool(pool: &Pool, best: &Entry) -> Result<(), String> {
         return Err(format!("{} members, fewer than {POOL_MEMBERS}", pool.members.len()));
     }
     let limit = best.value * (1.0 + POOL_WITHIN);
-    let mut seen: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut seen: Vec<Vec<[i64; 2]>> = Vec::new();
     for (k, m) in pool.members.iter().enumerate() {
         let points = m.points.iter().map(|&[x, y]| jaggies::Point::new(x, y)).collect::<Vec<_>>();
         if points.len() != pool.n {
@@ -673,10 +625,15 @@ pub fn check_pool(pool: &Pool, best: &Entry) -> Result<(), String> {
     Ok(())
 }
 
-/// A set's points in lexicographic order: equal for two orderings of the same set.
-fn in_order(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut sorted = points.to_vec();
-    sorted.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+/// A set's shape: its points rounded to multiples of 2⁻³² and sorted, equal for two orderings of
+/// the same set and for two sets within about 10⁻¹⁰ of each other. A pool member must differ
+/// from the others by more: a set turned by a quarter turn of its own symmetry differs from it
+/// only by the rounding of `1 − y`, and is a repeat, not a new member.
+fn in_order(points: &[[f64; 2]]) -> Vec<[i64; 2]> {
+    let scale = (1u64 << 32) as f64;
+    let mut sorted: Vec<[i64; 2]> =
+        points.iter().map(|&[x, y]| [(x * scale).round() as i64, (y * scale).round() as i64]).collect();
+    sorted.sort_unstable();
     sorted
 }
 

@@ -165,7 +165,13 @@ impl Comparison {
             let (mut best, mut from_jittered, mut from_grid) = (Vec::new(), Vec::new(), Vec::new());
             for s in 0..self.search_seeds {
                 let measure = self.measure;
-                let optimize = Optimize { evaluations: k, seed: s, threads: None, measure };
+                let optimize = Optimize {
+                    evaluations: k,
+                    seed: s,
+                    threads: None,
+                    measure,
+                    symmetry: jaggies::search::Symmetry::None,
+                };
                 best.push(
                     BestOf { kind: Kind::Jittered, n, candidates: k, seed: s, threads: None, measure }.run(progress)?,
                 );

@@ -92,9 +92,15 @@ fn fixed_set(
         }
         PatternSpec::Optimised => {
             let start = generate(Kind::Jittered, spp, seed)?;
-            Ok(Optimize { evaluations: candidates, seed, threads: None, measure: Default::default() }
-                .run(&start, progress)?
-                .points)
+            Ok(Optimize {
+                evaluations: candidates,
+                seed,
+                threads: None,
+                measure: Default::default(),
+                symmetry: jaggies::search::Symmetry::None,
+            }
+            .run(&start, progress)?
+            .points)
         }
         PatternSpec::Given { points, name } => {
             if points.len() != spp {

@@ -187,7 +187,8 @@ impl Study {
         sets.push((format!("best of {k} jittered"), best.run(progress)?.points));
         let start = generate(Kind::Jittered, n, 0)?;
         for measure in [Measure::HalfPlane, Measure::RandomEdge, Measure::Star] {
-            let optimize = Optimize { evaluations: k, seed: 0, threads: None, measure };
+            let optimize =
+                Optimize { evaluations: k, seed: 0, threads: None, measure, symmetry: jaggies::search::Symmetry::None };
             sets.push((format!("optimised for {measure}"), optimize.run(&start, progress)?.points));
         }
         Ok(sets)

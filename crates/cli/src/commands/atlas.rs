@@ -43,6 +43,10 @@ pub struct PoolArgs {
     /// The measure.
     #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
     pub measure: Measure,
+    /// The optimiser's rotation symmetry: auto (the strongest), none (the plain annealing),
+    /// half-turn, quarter-turn.
+    #[arg(long, default_value = "auto", value_parser = crate::commands::search::symmetry_parser())]
+    pub symmetry: jaggies::search::Symmetry,
     #[command(flatten)]
     pub seed: crate::args::SeedArg,
 }
@@ -110,6 +114,10 @@ pub struct BuildArgs {
     /// The measure.
     #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
     pub measure: Measure,
+    /// The optimiser's rotation symmetry: auto (the strongest), none (the plain annealing),
+    /// half-turn, quarter-turn.
+    #[arg(long, default_value = "auto", value_parser = crate::commands::search::symmetry_parser())]
+    pub symmetry: jaggies::search::Symmetry,
     #[command(flatten)]
     pub seed: crate::args::SeedArg,
 }
@@ -177,7 +185,8 @@ pub fn run(args: &Args) -> Result<()> {
 }
 
 fn build(args: &BuildArgs) -> Result<()> {
-    let budget = Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure };
+    let budget =
+        Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure, symmetry: args.symmetry };
     if args.budget == 0 {
         return Err(input("--budget: at least one evaluation"));
     }
@@ -325,7 +334,8 @@ fn export(args: &ExportArgs) -> Result<()> {
 }
 
 fn pool(args: &PoolArgs) -> Result<()> {
-    let budget = Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure };
+    let budget =
+        Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure, symmetry: args.symmetry };
     let directory = args.dir.join("pools").join(args.measure.name());
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
     let units = args.sizes.0.len() as u64 * args.runs * (args.budget + studies_atlas::START_CANDIDATES) as u64;

@@ -5,8 +5,9 @@ use crate::error::{input, Result};
 use crate::input::read_sample_set;
 use crate::output::{print_json, println, OutputFile};
 use crate::progress;
+use clap::builder::TypedValueParser;
 use jaggies::sampling::{generate, Kind};
-use jaggies::search::{BestOf, Found, Optimize};
+use jaggies::search::{BestOf, Found, Optimize, Symmetry};
 use jaggies::text::format_points;
 use jaggies::SampleSet;
 use serde_json::json;
@@ -59,8 +60,18 @@ pub struct OptimizeArgs {
     /// Exact evaluations to spend (at least 1).
     #[arg(long)]
     pub evaluations: usize,
+    /// The rotation symmetry the annealing keeps: auto (a portfolio of quarter-turn, half-turn
+    /// and free chains; the strongest), none (the plain annealing), half-turn, quarter-turn.
+    #[arg(long, default_value = "auto", value_parser = symmetry_parser())]
+    pub symmetry: Symmetry,
     #[command(flatten)]
     pub run: RunArgs,
+}
+
+/// `--symmetry`: one of [`Symmetry::ALL`] by name.
+pub fn symmetry_parser() -> impl clap::builder::TypedValueParser<Value = Symmetry> {
+    clap::builder::PossibleValuesParser::new(Symmetry::ALL.map(Symmetry::name))
+        .map(|s| s.parse::<Symmetry>().expect("one of the possible values"))
 }
 
 fn report(
@@ -145,10 +156,19 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
     let out = args.run.out.as_deref().map(OutputFile::prepare).transpose()?;
     let start = Instant::now();
     let bar = progress::bar(args.evaluations as u64, "optimising");
-    let found = Optimize { evaluations: args.evaluations, seed, threads: None, measure: args.run.measure }
-        .run(&start_points, &bar)?;
+    let found = Optimize {
+        evaluations: args.evaluations,
+        seed,
+        threads: None,
+        measure: args.run.measure,
+        symmetry: args.symmetry,
+    }
+    .run(&start_points, &bar)?;
     bar.finish_and_clear();
-    let what = format!("optimised from {origin} with {} evaluations, seed {seed}", args.evaluations);
-    let extra = json!({ "start": origin, "seed": seed });
+    let what = format!(
+        "optimised from {origin} with {} evaluations, seed {seed}, symmetry {}",
+        args.evaluations, args.symmetry
+    );
+    let extra = json!({ "start": origin, "seed": seed, "symmetry": args.symmetry.name() });
     report(&found, &what, extra, &args.run, out, start.elapsed().as_secs_f64())
 }

@@ -169,6 +169,25 @@ pub(crate) fn discrepancy_of_distinct(
     discrepancy
 }
 
+/// The largest float value of the lines [`sweep`] evaluates from `centres` (indices of distinct
+/// points): a lower bound on the maximum, up to rounding.
+pub(crate) fn largest_from(
+    d: &Distinct,
+    fractions: &[f64],
+    weights: &[u32],
+    scratch: &mut Scratch,
+    centres: &[usize],
+) -> f64 {
+    let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
+    let regular = coordinates_are_regular(&d.points);
+    for &i in centres {
+        sweep(d, weights, i, regular, scratch, &mut best);
+    }
+    let (value, _, buffer) = best.into_parts();
+    scratch.contenders = buffer;
+    value
+}
+
 /// The multiplicities of the distinct points followed by six zeros, the weights of a centre's
 /// partners (entries `m..m + 6`), so that counting needs no branch on the kind of entry.
 pub(crate) fn weights_with_partners(d: &Distinct) -> Vec<u32> {

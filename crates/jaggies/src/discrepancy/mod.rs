@@ -626,6 +626,45 @@ impl Evaluator {
         angular::fill_weights_with_partners(&self.distinct, &mut self.weights);
         angular::discrepancy_of_distinct(&self.distinct, &self.fractions, &self.weights, &mut self.scratch)
     }
+
+    /// As [`Evaluator::evaluate_valid`], unless a line evaluated from one of the points `first`
+    /// (points of the set; others are ignored) has a float value above `bound`: then `None`, having
+    /// swept only those centres. A search that would reject any set worse than `bound` asks this
+    /// with the points most likely to carry the maximum (the last witness's, the moved ones), and
+    /// most rejections cost a few centres instead of all. Whenever it returns a value, the value
+    /// is [`Evaluator::evaluate_valid`]'s, bit for bit.
+    pub(crate) fn evaluate_valid_unless_above(
+        &mut self,
+        points: &[Point],
+        bound: f64,
+        first: &[Point],
+    ) -> Option<Discrepancy> {
+        self.distinct.refill(points);
+        let n = self.distinct.n;
+        if self.fractions.len() != n as usize + 1 {
+            self.fractions = fractions(n);
+        }
+        let d = &self.distinct;
+        let mut centres: Vec<usize> = first
+            .iter()
+            .filter_map(|&p| {
+                d.points.binary_search_by_key(&crate::predicates::lex_key(p), |&q| crate::predicates::lex_key(q)).ok()
+            })
+            .collect();
+        centres.sort_unstable();
+        centres.dedup();
+        if d.len() <= small::SMALL_MAX_POINTS {
+            if small::largest_from(d, &self.fractions, &mut self.small, &centres) > bound {
+                return None;
+            }
+            return Some(small::discrepancy_of_keys(d, &self.fractions, &mut self.small));
+        }
+        angular::fill_weights_with_partners(d, &mut self.weights);
+        if angular::largest_from(d, &self.fractions, &self.weights, &mut self.scratch, &centres) > bound {
+            return None;
+        }
+        Some(angular::discrepancy_of_distinct(d, &self.fractions, &self.weights, &mut self.scratch))
+    }
 }
 
 /// Distinct points of a set, shared by the algorithms.

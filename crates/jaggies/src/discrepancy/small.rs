@@ -115,8 +115,31 @@ impl Lanes {
 
 /// The exact half-plane discrepancy of a small set.
 pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch) -> Discrepancy {
+    fill_keys(d, scratch);
+    discrepancy_of_keys(d, fractions, scratch)
+}
+
+/// The largest float value of the lines [`discrepancy`] evaluates from `centres` (indices of
+/// distinct points): a lower bound on the maximum, up to rounding. The key matrix is filled for
+/// [`discrepancy_of_keys`] to go on with.
+pub(crate) fn largest_from(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch, centres: &[usize]) -> f64 {
+    fill_keys(d, scratch);
     let m = d.len();
     let SmallScratch { keys, xs, ys, lanes, contenders } = scratch;
+    let mut best = Best::with_buffer(fractions, std::mem::take(contenders));
+    let regular = coordinates_are_regular(&d.points);
+    for &i in centres {
+        centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, regular, lanes, &mut best);
+    }
+    let (value, _, buffer) = best.into_parts();
+    *contenders = buffer;
+    value
+}
+
+/// The coordinate arrays and the key matrix of `d`.
+fn fill_keys(d: &Distinct, scratch: &mut SmallScratch) {
+    let m = d.len();
+    let SmallScratch { keys, xs, ys, .. } = scratch;
     xs.clear();
     ys.clear();
     xs.extend(d.points.iter().map(|p| p.x));
@@ -133,6 +156,12 @@ pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallSc
             keys[j * m + i] = keys[i * m + j];
         }
     }
+}
+
+/// [`discrepancy`] once [`fill_keys`] has run.
+pub(crate) fn discrepancy_of_keys(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch) -> Discrepancy {
+    let m = d.len();
+    let SmallScratch { keys, xs, ys, lanes, contenders } = scratch;
     let mut best = Best::with_buffer(fractions, std::mem::take(contenders));
     let regular = coordinates_are_regular(&d.points);
     for i in 0..m {

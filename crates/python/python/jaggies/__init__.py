@@ -367,12 +367,16 @@ def optimize(
     workers: Optional[int] = -1,
     progress: ProgressLike = False,
     measure: str = "halfplane",
+    symmetry: str = "auto",
 ) -> Tuple[np.ndarray, Result]:
     """Improves a set on a measure; as ``jaggies optimize``: simulated annealing for the exact
     ones (``halfplane``, ``star``), gradient descent for the smooth ones.
 
     Start from ``start`` (an ``(n, 2)`` array) or from ``sample(kind, n, seed=seed)``; spend
-    ``evaluations`` evaluations. Returns ``(points, result)``.
+    ``evaluations`` evaluations. Returns ``(points, result)``. ``symmetry`` is the rotation the
+    half-plane annealing keeps: ``"auto"`` (a portfolio of quarter-turn, half-turn and free
+    chains, the strongest), ``"none"`` (the plain annealing), ``"half-turn"``,
+    ``"quarter-turn"``.
 
     Examples
     --------
@@ -392,7 +396,7 @@ def optimize(
     evaluations = _count("evaluations", evaluations)
     bar, close = _progress(progress, evaluations, f"optimising ({evaluations} evaluations)")
     try:
-        return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar, _method(measure))
+        return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar, _method(measure), symmetry)
     finally:
         close()
 

@@ -111,12 +111,19 @@ def search_range(
 def search_candidate(
     kind: str, n: int, candidates: int, seed: int, k: int, measure: str = "halfplane"
 ) -> Tuple[npt.NDArray[np.float64], Result]: ...
-def optimize_chains(evaluations: int, seed: int, measure: str = "halfplane") -> int: ...
+def optimize_chains(
+    evaluations: int, seed: int, measure: str = "halfplane", symmetry: str = "auto", n: Optional[int] = None
+) -> int: ...
 def optimize_chain(
-    start: Any, evaluations: int, seed: int, chain: int, measure: str = "halfplane"
+    start: Any, evaluations: int, seed: int, chain: int, measure: str = "halfplane", symmetry: str = "auto"
 ) -> Tuple[np.ndarray, float, int]: ...
 def optimize_best(
-    evaluations: int, seed: int, chains: list[Tuple[Any, float, int]], seconds: float, measure: str = "halfplane"
+    evaluations: int,
+    seed: int,
+    chains: list[Tuple[Any, float, int]],
+    seconds: float,
+    measure: str = "halfplane",
+    symmetry: str = "auto",
 ) -> Tuple[np.ndarray, Result]: ...
 def optimize(
     start: Any,
@@ -125,7 +132,14 @@ def optimize(
     workers: Optional[int],
     progress: Optional[Callable[[int], Any]],
     measure: str = "halfplane",
+    symmetry: str = "auto",
 ) -> Tuple[npt.NDArray[np.float64], Result]: ...
+def atlas_plan(
+    n: int, evaluations: int, seed: int, measure: str, symmetry: str, name: str, existing: Optional[str] = None
+) -> bool: ...
+def atlas_search(n: int, evaluations: int, seed: int, measure: str, symmetry: str, workers: Optional[int]) -> str: ...
+def atlas_improves(new: str, old: str) -> bool: ...
+def atlas_value(text: str) -> float: ...
 @final
 class _RustLoop:
     def __new__(cls, samples: list[Any]) -> _RustLoop: ...

@@ -7,6 +7,8 @@ run would, so the value and the witness are the same bit for bit however the wor
 the best of its range (index and value), and the best of those is the single run's choice
 (``jaggies::search::BestOf::best_in``). An optimisation splits by annealing chains, each a task,
 and the best of them in chain order is the single run's result (``jaggies::search::Optimize::chain``).
+An atlas build splits by sizes: each task searches one size as ``jaggies atlas build`` does
+(``jaggies::atlas::Budget::search``), and the client writes the entries that are strictly better.
 
 >>> from jaggies import distributed          # doctest: +SKIP
 >>> distributed.discrepancy(points, tasks=8) # a LocalCluster on this machine  # doctest: +SKIP
@@ -21,9 +23,12 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import os
+import stat
 import sys
+import tempfile
 import time
-from typing import Any, Iterator, List, Optional, Tuple
+from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -34,7 +39,17 @@ try:
 except ImportError as e:  # dask is an optional dependency
     raise ImportError("jaggies.distributed needs dask.distributed: pip install 'dask[distributed]'") from e
 
-__all__ = ["centre_ranges", "discrepancy", "optimize", "optimize_task", "partial_task", "search", "search_task"]
+__all__ = [
+    "atlas_build",
+    "atlas_task",
+    "centre_ranges",
+    "discrepancy",
+    "optimize",
+    "optimize_task",
+    "partial_task",
+    "search",
+    "search_task",
+]
 
 
 def centre_ranges(centres: int, tasks: int) -> List[Tuple[int, int]]:
@@ -141,9 +156,11 @@ def search(
     return _jaggies.search_candidate(kind, n, candidates, seed, k, measure)
 
 
-def optimize_task(start: np.ndarray, evaluations: int, seed: int, chain: int, measure: str) -> Tuple[np.ndarray, float, int]:
+def optimize_task(
+    start: np.ndarray, evaluations: int, seed: int, chain: int, measure: str, symmetry: str = "auto"
+) -> Tuple[np.ndarray, float, int]:
     """One task of a split optimisation: chain ``chain`` as ``(points, value, evaluations)``."""
-    return _jaggies.optimize_chain(start, evaluations, seed, chain, measure)
+    return _jaggies.optimize_chain(start, evaluations, seed, chain, measure, symmetry)
 
 
 def optimize(
@@ -152,6 +169,7 @@ def optimize(
     *,
     seed: int = 0,
     measure: str = "halfplane",
+    symmetry: str = "auto",
     client: Optional[Client] = None,
 ) -> Tuple[np.ndarray, Result]:
     """Improves ``start`` (an ``(n, 2)`` array) as :func:`jaggies.optimize` with an integer
@@ -164,17 +182,118 @@ def optimize(
     points = np.ascontiguousarray(start, dtype=np.float64)
     _jaggies.centres(points)  # checks the set, with the library's message
     measure = _method(measure)
-    chains = _jaggies.optimize_chains(evaluations, seed, measure)  # checks evaluations and measure
+    # Checks evaluations, the measure and the symmetry against the start's size.
+    chains = _jaggies.optimize_chains(evaluations, seed, measure, symmetry, len(points))
     with _client(client) as c:
         remote = c.scatter(points, broadcast=True, hash=False)
-        futures = [c.submit(optimize_task, remote, evaluations, seed, k, measure, pure=False) for k in range(chains)]
+        futures = [c.submit(optimize_task, remote, evaluations, seed, k, measure, symmetry, pure=False) for k in range(chains)]
         try:
             # In chain order: the first of the best wins a tie, as in the local run.
             results = [future.result() for future in futures]
         except BaseException:
             c.cancel(futures)
             raise
-    return _jaggies.optimize_best(evaluations, seed, results, time.perf_counter() - started, measure)
+    return _jaggies.optimize_best(evaluations, seed, results, time.perf_counter() - started, measure, symmetry)
+
+
+def atlas_task(n: int, evaluations: int, seed: int, measure: str, symmetry: str) -> str:
+    """One task of a split atlas build: the entry text of size ``n``, on one thread."""
+    return _jaggies.atlas_search(n, evaluations, seed, measure, symmetry, 1)
+
+
+def _write_atomically(path: str, text: str) -> None:
+    """Writes ``text`` to ``path`` as the command line writes its output: through symlinks, into
+    a temporary file beside the target, then renamed over it, keeping the target's mode; a
+    target that is not a regular file (a device, a FIFO) is refused, never replaced."""
+    target = os.path.realpath(path)
+    try:
+        status: Optional[os.stat_result] = os.stat(target)
+    except FileNotFoundError:
+        status = None
+    if status is not None and not stat.S_ISREG(status.st_mode):
+        raise ValueError(f"{path}: not a regular file; refusing to replace it")
+    mode = stat.S_IMODE(status.st_mode) if status is not None else None
+    directory = os.path.dirname(target)
+    os.makedirs(directory, exist_ok=True)
+    if mode is None:
+        umask = os.umask(0)
+        os.umask(umask)
+        mode = 0o666 & ~umask
+    fd, temporary = tempfile.mkstemp(dir=directory, prefix=".jaggies-", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(temporary, mode)
+        os.replace(temporary, target)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(temporary)
+        raise
+
+
+def atlas_build(
+    directory: str,
+    sizes: Sequence[int],
+    evaluations: int,
+    *,
+    seed: int = 0,
+    measure: str = "halfplane",
+    symmetry: str = "auto",
+    client: Optional[Client] = None,
+) -> List[Dict[str, Any]]:
+    """``jaggies atlas build --dir DIRECTORY --sizes ... --budget EVALUATIONS``, one task per size.
+
+    Each entry in ``DIRECTORY/MEASURE/nNNN.txt`` is checked exactly first, and every setting for
+    every size, before anything is submitted (``ValueError`` naming the file or the setting). A
+    size whose entry came from this same build is skipped; the others are searched on the cluster,
+    and an entry is written (atomically) only when strictly better than the one there. The files
+    are the command line's, byte for byte. Returns one record per size: ``n``, ``path``,
+    ``outcome`` (``"better"``, ``"kept"`` or ``"skipped"``), ``value`` (the entry's value now) and
+    ``previous``. Interrupting cancels the tasks.
+    """
+    measure = _method(measure)
+    plans = []
+    for n in sizes:
+        path = os.path.join(directory, measure, f"n{int(n):03d}.txt")
+        existing: Optional[str] = None
+        try:
+            if not stat.S_ISREG(os.stat(path).st_mode):
+                # Reading a FIFO would block, and a device is never an entry.
+                raise ValueError(f"{path}: not a regular file")
+            with open(path, encoding="utf-8") as f:
+                existing = f.read()
+        except FileNotFoundError:
+            pass
+        except OSError as e:
+            raise ValueError(f"{path}: cannot read: {e.strerror}") from None
+        needed = _jaggies.atlas_plan(int(n), evaluations, seed, measure, symmetry, path, existing)
+        plans.append((int(n), path, existing, needed))
+    records: List[Dict[str, Any]] = []
+    with _client(client) as c:
+        futures = {
+            n: c.submit(atlas_task, n, evaluations, seed, measure, symmetry, pure=False)
+            for n, _, _, needed in plans
+            if needed
+        }
+        try:
+            found = {n: future.result() for n, future in futures.items()}
+        except BaseException:
+            c.cancel(list(futures.values()))
+            raise
+    for n, path, existing, needed in plans:
+        previous = _jaggies.atlas_value(existing) if existing is not None else None
+        if not needed:
+            records.append({"n": n, "path": path, "outcome": "skipped", "value": previous, "previous": previous})
+            continue
+        text = found[n]
+        if existing is None or _jaggies.atlas_improves(text, existing):
+            _write_atomically(path, text)
+            records.append({"n": n, "path": path, "outcome": "better", "value": _jaggies.atlas_value(text), "previous": previous})
+        else:
+            records.append({"n": n, "path": path, "outcome": "kept", "value": previous, "previous": previous})
+    return records
 
 
 def main(argv: Optional[List[str]] = None) -> int:

@@ -29,6 +29,12 @@ pub const PALETTE: [&str; 17] = [
 /// Draws the series (`axis` names their values) and the `n^(-1/2)` and `n^(-3/4)` reference slopes (both through the first
 /// series' first point: for the grid, `n^(-1/2)` is its own law `1/(2√n)`), with a legend.
 pub fn draw(p: &mut dyn Painter, title: &str, axis: &str, series: &[Series]) {
+    draw_scaled(p, title, axis, series, 0.0);
+}
+
+/// As [`draw`], for values multiplied by `n^scaled` (0.75 for `c = D·n^(3/4)`): the reference
+/// slopes are the same two laws of `D`, so their lines rise by `scaled` (`D ~ n^(-3/4)` is flat).
+pub fn draw_scaled(p: &mut dyn Painter, title: &str, axis: &str, series: &[Series], scaled: f64) {
     let (left, top, plot_w, plot_h) = (80.0, 50.0, 560.0, 520.0);
     p.rect(0.0, 0.0, WIDTH, HEIGHT, Rgb::WHITE);
     p.text((left + plot_w / 2.0, 25.0), 16.0, Anchor::Middle, Rgb::BLACK, title);
@@ -41,7 +47,7 @@ pub fn draw(p: &mut dyn Painter, title: &str, axis: &str, series: &[Series]) {
         v1 = v1.max(v);
     }
     let anchor = series.first().and_then(|s| s.points.first().copied()).unwrap_or((n0, v1));
-    let reference = |exponent: f64, n: f64| anchor.1 * (n / anchor.0).powf(exponent);
+    let reference = |exponent: f64, n: f64| anchor.1 * (n / anchor.0).powf(exponent + scaled);
     v0 = v0.min(reference(-0.75, n1));
     let (ln0, ln1) = ((n0 / 1.25).log10(), (n1 * 1.25).log10());
     let (lv0, lv1) = ((v0 / 1.4).log10(), (v1 * 1.4).log10());
@@ -74,7 +80,8 @@ pub fn draw(p: &mut dyn Painter, title: &str, axis: &str, series: &[Series]) {
     p.frame(left, top, plot_w, plot_h, Rgb(60, 60, 60), 1.0);
     p.text((left + plot_w / 2.0, top + plot_h + 40.0), 14.0, Anchor::Middle, Rgb::BLACK, "n (points per pixel)");
     p.text((left, top - 12.0), 13.0, Anchor::Start, Rgb::BLACK, axis);
-    let references = [(-0.5, "n^(-1/2)"), (-0.75, "n^(-3/4)")]
+    let labels = if scaled == 0.0 { ["n^(-1/2)", "n^(-3/4)"] } else { ["D ~ n^(-1/2)", "D ~ n^(-3/4)"] };
+    let references = [(-0.5, labels[0]), (-0.75, labels[1])]
         .map(|(exponent, label)| (to(anchor.0, reference(exponent, anchor.0)), to(n1, reference(exponent, n1)), label));
     for (a, b, _) in references {
         p.line(a, b, Rgb::GREY, 1.5, true);
