@@ -291,3 +291,26 @@ def test_a_bad_atlas_build_is_refused_before_anything_is_submitted(client, tmp_p
     with pytest.raises(ValueError, match="not a regular file"):
         jd.atlas_build(str(atlas), [9], 30, client=client)
     assert len(client.who_has()) == before
+
+
+def test_the_shell_entry_point_builds_an_atlas_on_a_running_scheduler(client, cli, tmp_path):
+    import subprocess
+    import sys
+
+    ours, theirs = tmp_path / "ours", tmp_path / "theirs"
+    shell = [sys.executable, "-m", "jaggies.distributed", "--atlas", str(ours), "--sizes", "2,5..6", "--budget", "400"]
+    done = subprocess.run([*shell, "--seed", "3", "--scheduler", client.scheduler.address], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    code, out, err = run_cli(cli, "atlas", "build", "--dir", str(theirs), "--sizes", "2,5..6", "--budget", "400", "--seed", "3")
+    assert code == 0, err
+    for n in (2, 5, 6):
+        name = f"halfplane/n{n:03d}.txt"
+        assert (ours / name).read_text() == (theirs / name).read_text(), name
+    assert len(done.stdout.splitlines()) == 3
+    # Bad settings are exit 2 with the library's message; a file and --atlas together are refused.
+    done = subprocess.run([*shell[:-2], "--budget", "0", "--scheduler", client.scheduler.address], capture_output=True, text=True)
+    assert done.returncode == 2 and "evaluations" in done.stderr, done.stderr
+    done = subprocess.run([*shell, str(tmp_path / "set.txt")], capture_output=True, text=True)
+    assert done.returncode == 2 and "not both" in done.stderr
+    done = subprocess.run([*shell[:5], "--sizes", "3..x", "--budget", "5"], capture_output=True, text=True)
+    assert done.returncode == 2 and "'3..x'" in done.stderr, done.stderr

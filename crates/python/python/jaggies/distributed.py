@@ -15,7 +15,8 @@ An atlas build splits by sizes: each task searches one size as ``jaggies atlas b
 
 Without a ``client`` a ``LocalCluster`` is started on this machine and closed afterwards. From
 a shell, ``python -m jaggies.distributed FILE --scheduler tcp://host:8786 --tasks 64`` runs the
-same against a running scheduler.
+same against a running scheduler, and ``python -m jaggies.distributed --atlas DIR --sizes 1..64
+--budget 1000000`` an atlas build.
 """
 
 from __future__ import annotations
@@ -296,28 +297,63 @@ def atlas_build(
     return records
 
 
+def _sizes(text: str) -> List[int]:
+    """``3,8,12`` and ranges ``1..64`` (inclusive), as ``jaggies atlas build --sizes`` reads them."""
+    sizes: List[int] = []
+    for part in text.split(","):
+        first, dots, last = part.strip().partition("..")
+        try:
+            sizes.extend(range(int(first), int(last) + 1) if dots else [int(first)])
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{part.strip()!r} is not a size or a range a..b") from None
+    return sizes
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m jaggies.distributed", description=__doc__.split("\n\n")[0])
-    parser.add_argument("file", help="a sample set: one point `x y` per line")
+    parser.add_argument("file", nargs="?", help="a sample set: one point `x y` per line")
     parser.add_argument("--scheduler", help="the scheduler's address (default: a LocalCluster here)")
     parser.add_argument("--tasks", type=int, default=None, help="tasks (ranges of centres)")
     parser.add_argument("--json", action="store_true", help="print the JSON object `jaggies discrepancy --json` prints")
+    atlas = parser.add_argument_group("an atlas build instead (jaggies atlas build, one task per size)")
+    atlas.add_argument("--atlas", metavar="DIR", help="the atlas directory to build into")
+    atlas.add_argument("--sizes", type=_sizes, help="sizes: a list of n and ranges a..b")
+    atlas.add_argument("--budget", type=int, help="exact evaluations of the optimiser per size")
+    atlas.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
+    atlas.add_argument("--measure", default="halfplane", help="the measure (default halfplane)")
+    atlas.add_argument("--symmetry", default="auto", help="the optimiser's symmetry (default auto)")
     args = parser.parse_args(argv)
+    if (args.file is None) == (args.atlas is None):
+        parser.error("give a sample FILE, or --atlas DIR with --sizes and --budget, and not both")
     try:
-        with open(args.file, encoding="utf-8") as f:
-            points = _jaggies.read_text(f.read(), args.file)
-    except OSError as e:
-        print(f"jaggies.distributed: {args.file}: cannot read: {e.strerror}", file=sys.stderr)
-        return 2
-    except ValueError as e:
-        print(f"jaggies.distributed: {e}", file=sys.stderr)
-        return 2
-    try:
-        if args.scheduler:
-            with Client(args.scheduler) as client:
-                result = discrepancy(points, client=client, tasks=args.tasks)
-        else:
-            result = discrepancy(points, tasks=args.tasks)
+        with contextlib.ExitStack() as stack:
+            client = stack.enter_context(Client(args.scheduler)) if args.scheduler else None
+            if args.atlas is not None:
+                if args.sizes is None or args.budget is None:
+                    parser.error("--atlas needs --sizes and --budget")
+                records = atlas_build(
+                    args.atlas,
+                    args.sizes,
+                    args.budget,
+                    seed=args.seed,
+                    measure=args.measure,
+                    symmetry=args.symmetry,
+                    client=client,
+                )
+                for r in records:
+                    if r["outcome"] == "better":
+                        was = "" if r["previous"] is None else f" (was {r['previous']!r})"
+                        print(f"{r['path']}: {r['value']!r}{was}")
+                    else:
+                        print(f"{r['path']}: {r['value']!r} {r['outcome']}")
+                return 0
+            try:
+                with open(args.file, encoding="utf-8") as f:
+                    points = _jaggies.read_text(f.read(), args.file)
+            except OSError as e:
+                print(f"jaggies.distributed: {args.file}: cannot read: {e.strerror}", file=sys.stderr)
+                return 2
+            result = discrepancy(points, client=client, tasks=args.tasks)
     except ValueError as e:
         print(f"jaggies.distributed: {e}", file=sys.stderr)
         return 2
