@@ -402,8 +402,9 @@ const POLISH_SHARE: usize = 4;
 /// The half-plane discrepancy does not change when the set is rotated a quarter turn about the
 /// centre, so a set made of whole orbits of a rotation has its half-planes in classes of equal
 /// gap: annealing its orbit representatives searches a space 2 or 4 times smaller, and every move
-/// balances the set's opposite sides at once. Measured at equal budgets (docs/benchmarks.md,
-/// "The optimiser"), it reaches lower values than free annealing from n = 16 on.
+/// balances the set's opposite sides at once. Which symmetry wins depends on `n`; the portfolio
+/// [`Symmetry::Auto`] reaches lower values than the plain annealing at n = 16, 64 and 256, at
+/// equal evaluations and at equal time (docs/benchmarks.md, "The optimiser").
 ///
 /// ```
 /// use jaggies::search::Symmetry;
