@@ -706,7 +706,6 @@ fn anneal(
             .filter_map(|(i, d)| orbits.representative(i).map(|(j, turns)| (j, Orbits::turn_back(d, turns))))
             .collect()
     };
-    let mut free: Vec<Point> = start[..m].to_vec();
     let mut current = start.to_vec();
     // The current witness's points, which the quick evaluation sweeps first.
     let (mut current_value, moves, mut current_first) = value_and_moves(&current, measure, &mut evaluator);
@@ -729,35 +728,39 @@ fn anneal(
     let scale = if measure == Measure::Star { 10.0 } else { 1.0 };
     let (temperature_start, temperature_end) = (scale * 0.02 / (n as f64).sqrt(), scale * 1e-6);
     let mut since_improvement = 0;
-    let mut candidate_free = free.clone();
+    let mut candidate_free: Vec<Point> = Vec::with_capacity(m);
     let mut first: Vec<Point> = Vec::new();
     while spent < budget {
         let t = from + (1.0 - from) * spent as f64 / budget as f64;
         let step = step_start * (step_end / step_start).powf(t);
         let temperature = temperature_start * (temperature_end / temperature_start).powf(t);
-        candidate_free.clone_from(&free);
-        let moved;
-        if let (false, true) = (current_moves.is_empty(), rng.unit() < 0.7) {
+        // The representatives are the current set's first copy (turned by nothing).
+        let (moved, p) = if let (false, true) = (current_moves.is_empty(), rng.unit() < 0.7) {
             // Push a point of the witness across its boundary, with some sideways jitter.
             let (i, direction) = current_moves[rng.below(current_moves.len() as u64) as usize];
             let along = step * (0.25 + rng.unit());
             let sideways = step * (rng.unit() - 0.5);
-            let p = candidate_free[i];
-            candidate_free[i] = Point::new(
+            let p = current[i];
+            let moved_to = Point::new(
                 reflect(p.x + direction.0 * along - direction.1 * sideways),
                 reflect(p.y + direction.1 * along + direction.0 * sideways),
             );
-            moved = i;
+            (i, moved_to)
         } else {
             let i = rng.below(m as u64) as usize;
-            let p = candidate_free[i];
-            candidate_free[i] = Point::new(
-                reflect(p.x + step * (2.0 * rng.unit() - 1.0)),
-                reflect(p.y + step * (2.0 * rng.unit() - 1.0)),
-            );
-            moved = i;
-        }
-        let candidate = if orbits.order == 1 { candidate_free.clone() } else { orbits.expand(&candidate_free) };
+            let p = current[i];
+            (
+                i,
+                Point::new(
+                    reflect(p.x + step * (2.0 * rng.unit() - 1.0)),
+                    reflect(p.y + step * (2.0 * rng.unit() - 1.0)),
+                ),
+            )
+        };
+        candidate_free.clear();
+        candidate_free.extend_from_slice(&current[..m]);
+        candidate_free[moved] = p;
+        let candidate = orbits.expand(&candidate_free);
         // The candidate's value and moves, or `None` when it is rejected without them.
         let (evaluated, keep) = if quick {
             let bound = current_value - temperature * rng.unit().ln();
@@ -780,7 +783,6 @@ fn anneal(
             return Err(Error::Cancelled);
         }
         if let (Some((value, moves, witness)), true) = (evaluated, keep) {
-            std::mem::swap(&mut free, &mut candidate_free);
             current = candidate;
             current_value = value;
             current_moves = to_representatives(moves);
@@ -794,7 +796,6 @@ fn anneal(
             if since_improvement > 2000 {
                 // Stalled: go back to the best set.
                 current.clone_from(&best.0);
-                free.copy_from_slice(&best.0[..m]);
                 let (value, moves, witness) = value_and_moves(&current, measure, &mut evaluator);
                 (current_value, current_moves, current_first) = (value, to_representatives(moves), witness);
                 since_improvement = 0;

@@ -159,11 +159,7 @@ pub(crate) fn discrepancy_of_distinct(
     weights: &[u32],
     scratch: &mut Scratch,
 ) -> Discrepancy {
-    let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
-    let regular = coordinates_are_regular(&d.points);
-    for i in 0..d.len() {
-        sweep(d, weights, i, regular, scratch, &mut best);
-    }
+    let best = sweep_sequentially(d, fractions, weights, scratch, 0..d.len());
     let (discrepancy, buffer) = best.finish_keeping_buffer(d);
     scratch.contenders = buffer;
     discrepancy
@@ -178,14 +174,27 @@ pub(crate) fn largest_from(
     scratch: &mut Scratch,
     centres: &[usize],
 ) -> f64 {
-    let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
-    let regular = coordinates_are_regular(&d.points);
-    for &i in centres {
-        sweep(d, weights, i, regular, scratch, &mut best);
-    }
+    let best = sweep_sequentially(d, fractions, weights, scratch, centres.iter().copied());
     let (value, _, buffer) = best.into_parts();
     scratch.contenders = buffer;
     value
+}
+
+/// The sweeps of `centres` on the calling thread, into a best that holds the contenders'
+/// allocation (hand it back to `scratch.contenders`).
+fn sweep_sequentially<'f>(
+    d: &Distinct,
+    fractions: &'f [f64],
+    weights: &[u32],
+    scratch: &mut Scratch,
+    centres: impl Iterator<Item = usize>,
+) -> Best<'f> {
+    let mut best = Best::with_buffer(fractions, std::mem::take(&mut scratch.contenders));
+    let regular = coordinates_are_regular(&d.points);
+    for i in centres {
+        sweep(d, weights, i, regular, scratch, &mut best);
+    }
+    best
 }
 
 /// The multiplicities of the distinct points followed by six zeros, the weights of a centre's

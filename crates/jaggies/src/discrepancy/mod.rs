@@ -614,17 +614,22 @@ impl Evaluator {
     /// As [`Evaluator::evaluate_points`], for points known to be a valid sample set (non-empty,
     /// finite, in `[0, 1]`, no `-0.0`), as the library's generators and optimisers make them.
     pub(crate) fn evaluate_valid(&mut self, points: &[Point]) -> Discrepancy {
+        self.prepare(points);
+        if self.distinct.len() <= small::SMALL_MAX_POINTS {
+            return small::discrepancy(&self.distinct, &self.fractions, &mut self.small);
+        }
+        angular::fill_weights_with_partners(&self.distinct, &mut self.weights);
+        angular::discrepancy_of_distinct(&self.distinct, &self.fractions, &self.weights, &mut self.scratch)
+    }
+
+    /// The distinct points of `points` and the fractions table of their `n`.
+    fn prepare(&mut self, points: &[Point]) {
         debug_assert!(SampleSet::new(points.to_vec()).map(|s| s.points() == points).unwrap_or(false));
         self.distinct.refill(points);
         let n = self.distinct.n;
         if self.fractions.len() != n as usize + 1 {
             self.fractions = fractions(n);
         }
-        if self.distinct.len() <= small::SMALL_MAX_POINTS {
-            return small::discrepancy(&self.distinct, &self.fractions, &mut self.small);
-        }
-        angular::fill_weights_with_partners(&self.distinct, &mut self.weights);
-        angular::discrepancy_of_distinct(&self.distinct, &self.fractions, &self.weights, &mut self.scratch)
     }
 
     /// As [`Evaluator::evaluate_valid`], unless a line evaluated from one of the points `first`
@@ -639,11 +644,7 @@ impl Evaluator {
         bound: f64,
         first: &[Point],
     ) -> Option<Discrepancy> {
-        self.distinct.refill(points);
-        let n = self.distinct.n;
-        if self.fractions.len() != n as usize + 1 {
-            self.fractions = fractions(n);
-        }
+        self.prepare(points);
         let d = &self.distinct;
         let mut centres: Vec<usize> = first
             .iter()

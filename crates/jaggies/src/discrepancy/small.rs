@@ -124,16 +124,28 @@ pub(crate) fn discrepancy(d: &Distinct, fractions: &[f64], scratch: &mut SmallSc
 /// [`discrepancy_of_keys`] to go on with.
 pub(crate) fn largest_from(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch, centres: &[usize]) -> f64 {
     fill_keys(d, scratch);
+    let best = offer_centres(d, fractions, scratch, centres.iter().copied());
+    let (value, _, buffer) = best.into_parts();
+    scratch.contenders = buffer;
+    value
+}
+
+/// The lines of `centres` offered to a best that holds the contenders' allocation (hand it back
+/// to `scratch.contenders`), once [`fill_keys`] has run.
+fn offer_centres<'f>(
+    d: &Distinct,
+    fractions: &'f [f64],
+    scratch: &mut SmallScratch,
+    centres: impl Iterator<Item = usize>,
+) -> Best<'f> {
     let m = d.len();
     let SmallScratch { keys, xs, ys, lanes, contenders } = scratch;
     let mut best = Best::with_buffer(fractions, std::mem::take(contenders));
     let regular = coordinates_are_regular(&d.points);
-    for &i in centres {
+    for i in centres {
         centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, regular, lanes, &mut best);
     }
-    let (value, _, buffer) = best.into_parts();
-    *contenders = buffer;
-    value
+    best
 }
 
 /// The coordinate arrays and the key matrix of `d`.
@@ -160,15 +172,9 @@ fn fill_keys(d: &Distinct, scratch: &mut SmallScratch) {
 
 /// [`discrepancy`] once [`fill_keys`] has run.
 pub(crate) fn discrepancy_of_keys(d: &Distinct, fractions: &[f64], scratch: &mut SmallScratch) -> Discrepancy {
-    let m = d.len();
-    let SmallScratch { keys, xs, ys, lanes, contenders } = scratch;
-    let mut best = Best::with_buffer(fractions, std::mem::take(contenders));
-    let regular = coordinates_are_regular(&d.points);
-    for i in 0..m {
-        centre(d, &keys[i * m..(i + 1) * m], xs, ys, i, regular, lanes, &mut best);
-    }
+    let best = offer_centres(d, fractions, scratch, 0..d.len());
     let (discrepancy, buffer) = best.finish_keeping_buffer(d);
-    *contenders = buffer;
+    scratch.contenders = buffer;
     discrepancy
 }
 
