@@ -292,3 +292,13 @@ fn every_size_up_to_64_has_a_checked_pool_and_render_draws_from_it() {
     assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
     assert!(out.is_file());
 }
+
+#[test]
+fn every_half_plane_entry_is_below_every_generators_mean_and_at_or_below_the_grid() {
+    // The generators are drawn and measured afresh here (4 seeds each; docs/atlas.md uses 16).
+    let report =
+        jaggies_studies::atlas::report(&repository_atlas(), jaggies::Measure::HalfPlane, 4, &jaggies::progress::Quiet)
+            .unwrap();
+    assert_eq!(report.rows.len(), SIZES.len());
+    assert!(report.failures().is_empty(), "not below every mean, or above the grid, at n = {:?}", report.failures());
+}
