@@ -144,6 +144,44 @@ fn optimize_keeps_a_symmetry_and_refuses_one_the_set_or_measure_cannot_have() {
 }
 
 #[test]
+fn the_minimax_refinement_lowers_the_annealings_best_and_its_file_is_what_the_oracle_counts() {
+    let dir = temp_dir("optimize-refinement");
+    let run = |refinement: &str| {
+        let out = dir.join(format!("refined-{refinement}.txt"));
+        let o = jaggies(&[
+            "optimize",
+            "--kind",
+            "cmj",
+            "-n",
+            "24",
+            "--evaluations",
+            "3000",
+            "--seed",
+            "4",
+            "--refinement",
+            refinement,
+            "--json",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        let rechecked = jaggies(&["discrepancy", "--algorithm", "brute", "--json", out.to_str().unwrap()]);
+        let r: serde_json::Value = serde_json::from_str(&stdout(&rechecked)).unwrap();
+        assert_eq!(r["discrepancy"], v["discrepancy"], "the oracle's value of the file written");
+        (v["discrepancy"].as_f64().unwrap(), v["evaluations"].as_u64().unwrap())
+    };
+    let (annealed, spent) = run("0");
+    assert_eq!(spent, 3000);
+    let (refined, refined_spent) = run("200");
+    assert!((3000..=3200).contains(&refined_spent), "{refined_spent}");
+    // The same chains, then steps kept only when the exact value falls.
+    assert!(refined < annealed, "{refined} should be below the annealing's {annealed}");
+    let o = jaggies(&["optimize", "--kind", "cmj", "-n", "8", "--evaluations", "10", "--refinement", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
 fn plot_writes_png_and_svg() {
     let dir = temp_dir("plot");
     let set = dir.join("set.txt");

@@ -449,6 +449,10 @@ struct OptimizeRequest {
     /// `auto` (the default), `none`, `half-turn` or `quarter-turn`.
     #[serde(default)]
     symmetry: Option<String>,
+    /// The most evaluations of the minimax refinement after the annealing (default
+    /// [`jaggies::search::REFINEMENT`]; 0 for none).
+    #[serde(default)]
+    refinement: Option<usize>,
 }
 
 async fn optimize(Shared(state): Shared<State>, Body(request): Body<OptimizeRequest>) -> Result<Response, ApiError> {
@@ -464,13 +468,17 @@ async fn optimize(Shared(state): Shared<State>, Body(request): Body<OptimizeRequ
         None => jaggies::search::Symmetry::Auto,
         Some(name) => name.parse().map_err(|e: jaggies::Error| bad_request(e.to_string()))?,
     };
-    let optimize = Optimize { evaluations: request.evaluations, seed: request.seed, threads: None, measure, symmetry };
+    let refinement = request.refinement.unwrap_or(jaggies::search::REFINEMENT);
+    if refinement > LIMITS.evaluations {
+        return Err(bad_request(format!("refinement: {refinement}, but 0 to {} are allowed", LIMITS.evaluations)));
+    }
+    let optimize =
+        Optimize { evaluations: request.evaluations, seed: request.seed, threads: None, measure, symmetry, refinement };
     // Refused here, with a 400, rather than in the job's stream.
     optimize.check(set.len()).map_err(|e| bad_request(e.to_string()))?;
-    Ok(jobs::stream(optimize.evaluations as u64, &state.running_jobs, move |progress| {
-        json_of(&optimize.run(&set, progress)?)
-    })
-    .into_response())
+    let units = optimize.evaluations + if measure == Measure::HalfPlane { refinement } else { 0 };
+    Ok(jobs::stream(units as u64, &state.running_jobs, move |progress| json_of(&optimize.run(&set, progress)?))
+        .into_response())
 }
 
 async fn jobs(Shared(state): Shared<State>) -> Json<Value> {

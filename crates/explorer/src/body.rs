@@ -79,7 +79,17 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for Body<T> {
         if bytes.is_empty() {
             return Err(bad_request("the request body is empty: a JSON object is expected"));
         }
-        serde_json::from_slice(&bytes).map(Body).map_err(|e| bad_request(format!("request body: {e}")))
+        // The error names the field it is about: `request body: refinement: invalid value ...`.
+        let mut json = serde_json::Deserializer::from_slice(&bytes);
+        let body: T = serde_path_to_error::deserialize(&mut json).map_err(|e| {
+            let field = e.path().to_string();
+            // A syntax error has a line and column, and no field to name.
+            let data = e.inner().classify() == serde_json::error::Category::Data;
+            let at = if data && field != "." { format!("{field}: ") } else { String::new() };
+            bad_request(format!("request body: {at}{}", e.into_inner()))
+        })?;
+        json.end().map_err(|e| bad_request(format!("request body: {e}")))?;
+        Ok(Body(body))
     }
 }
 

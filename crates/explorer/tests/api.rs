@@ -354,6 +354,8 @@ async fn search_and_optimise_stream_progress_then_the_exact_result() {
             json!({ "points": as_json(start.points()), "evaluations": 50, "symmetry": "half-turn", "measure": "star" }),
             "rotations",
         ),
+        (json!({ "points": as_json(start.points()), "evaluations": 50, "refinement": 1_000_000_000 }), "refinement"),
+        (json!({ "points": as_json(start.points()), "evaluations": 50, "refinement": -1 }), "refinement"),
     ] {
         let (status, body) = call("POST", "/api/optimize", request.to_string()).await;
         let body = String::from_utf8_lossy(&body);
@@ -477,7 +479,7 @@ async fn bad_requests_get_400_and_a_message_that_names_the_mistake() {
             "points: point 1: y = -0.25 is outside the pixel [0, 1]",
         ),
         ("/api/discrepancy", json!({ "points": [] }).to_string(), "points: the sample set is empty"),
-        ("/api/discrepancy", json!({ "points": [[0.5]] }).to_string(), "request body: invalid length 1"),
+        ("/api/discrepancy", json!({ "points": [[0.5]] }).to_string(), "request body: points[0]: invalid length 1"),
         ("/api/discrepancy", "{\"points\": [[0.5, 1e999]]}".into(), "request body: number out of range"),
         (
             "/api/discrepancy",
@@ -487,7 +489,7 @@ async fn bad_requests_get_400_and_a_message_that_names_the_mistake() {
         (
             "/api/discrepancy",
             json!({ "points": [[0.5, 0.5]], "pionts": 1 }).to_string(),
-            "request body: unknown field `pionts`",
+            "request body: pionts: unknown field `pionts`",
         ),
         (
             "/api/discrepancy",
@@ -511,7 +513,11 @@ async fn bad_requests_get_400_and_a_message_that_names_the_mistake() {
             json!({ "kind": "grid", "n": 5000 }).to_string(),
             "n: 5000 points, over the explorer's limit",
         ),
-        ("/api/generate", json!({ "kind": "grid", "n": -1 }).to_string(), "request body: invalid value: integer `-1`"),
+        (
+            "/api/generate",
+            json!({ "kind": "grid", "n": -1 }).to_string(),
+            "request body: n: invalid value: integer `-1`",
+        ),
         (
             "/api/parse",
             json!({ "text": "0.5 0.5\n1.5 0.2\n", "name": "bad.txt" }).to_string(),

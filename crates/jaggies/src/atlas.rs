@@ -271,7 +271,15 @@ pub const START_CANDIDATES: usize = 256;
 /// use jaggies::atlas::Budget;
 /// use jaggies::progress::Quiet;
 ///
-/// let budget = Budget { evaluations: 300, seed: 1, measure: Default::default(), symmetry: Default::default() };
+/// use jaggies::search::REFINEMENT;
+///
+/// let budget = Budget {
+///     evaluations: 300,
+///     seed: 1,
+///     measure: Default::default(),
+///     symmetry: Default::default(),
+///     refinement: REFINEMENT,
+/// };
 /// let entry = budget.search(8, &Quiet).unwrap();
 /// assert!(budget.made(&entry));
 /// assert_eq!(entry.verify().unwrap().value(), entry.value);
@@ -287,6 +295,9 @@ pub struct Budget {
     pub measure: Measure,
     /// The optimiser's symmetry (its default, [`Symmetry::Auto`], is the strongest).
     pub symmetry: Symmetry,
+    /// The most evaluations of the optimiser's minimax refinement ([`Optimize::refinement`]; the
+    /// default is [`crate::search::REFINEMENT`]).
+    pub refinement: usize,
 }
 
 impl Budget {
@@ -299,12 +310,16 @@ impl Budget {
             }
             _ => "simulated annealing, 4 chains".to_string(),
         };
-        format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser})")
+        let refinement = if self.refines() { ", minimax refinement" } else { "" };
+        format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser}{refinement})")
     }
 
-    /// The entry's `budget`: what was spent.
+    /// The entry's `budget`: what was spent (at most, for the refinement, which stops when it
+    /// converges).
     pub fn spent(&self) -> String {
-        format!("{START_CANDIDATES} + {} evaluations", self.evaluations)
+        let refinement =
+            if self.refines() { format!(" + at most {} of refinement", self.refinement) } else { String::new() };
+        format!("{START_CANDIDATES} + {}{refinement} evaluations", self.evaluations)
     }
 
     /// The options of `jaggies atlas build` that reproduce this budget.
@@ -313,7 +328,21 @@ impl Budget {
             Symmetry::Auto => String::new(),
             s => format!(" --symmetry {s}"),
         };
-        format!("--measure {} --budget {} --seed {}{symmetry}", self.measure, self.evaluations, self.seed)
+        let refinement = match self.refinement {
+            crate::search::REFINEMENT => String::new(),
+            r => format!(" --refinement {r}"),
+        };
+        format!("--measure {} --budget {} --seed {}{symmetry}{refinement}", self.measure, self.evaluations, self.seed)
+    }
+
+    /// The most evaluations a search spends: the progress it reports for one size.
+    pub fn most_evaluations(&self) -> usize {
+        START_CANDIDATES + self.evaluations + if self.refines() { self.refinement } else { 0 }
+    }
+
+    /// Whether the optimiser refines its best set: the half-plane measure, with a refinement.
+    fn refines(&self) -> bool {
+        self.measure == Measure::HalfPlane && self.refinement > 0
     }
 
     /// Whether `entry` came from this budget (method, spending and seed): a rebuild skips it.
@@ -340,6 +369,7 @@ impl Budget {
             threads: None,
             measure: self.measure,
             symmetry: self.symmetry,
+            refinement: self.refinement,
         }
         .run(&start, progress)?;
         let command = format!("jaggies atlas build --sizes {n} {}", self.options());

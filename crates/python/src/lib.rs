@@ -624,14 +624,18 @@ fn parse_symmetry(symmetry: &str) -> PyResult<jaggies::search::Symmetry> {
     symmetry.parse().map_err(python_error)
 }
 
+// The Python signatures spell the default refinement as a literal.
+const _: () = assert!(jaggies::search::REFINEMENT == 200, "update the refinement=200 defaults");
+
 /// An optimisation's settings from the Python arguments, on the current pool.
-fn optimizer(evaluations: usize, seed: u64, measure: &str, symmetry: &str) -> PyResult<Optimize> {
+fn optimizer(evaluations: usize, seed: u64, measure: &str, symmetry: &str, refinement: usize) -> PyResult<Optimize> {
     Ok(Optimize {
         evaluations,
         seed,
         threads: None,
         measure: parse_measure(measure)?,
         symmetry: parse_symmetry(symmetry)?,
+        refinement,
     })
 }
 
@@ -748,7 +752,7 @@ fn search_candidate<'py>(
 
 /// Simulated annealing on the exact discrepancy from `start`: `(points, result)`.
 #[pyfunction]
-#[pyo3(signature = (start, evaluations, seed, workers, progress, measure="halfplane", symmetry="auto"))]
+#[pyo3(signature = (start, evaluations, seed, workers, progress, measure="halfplane", symmetry="auto", refinement=200))]
 #[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn optimize<'py>(
     py: Python<'py>,
@@ -759,8 +763,10 @@ fn optimize<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     measure: &str,
     symmetry: &str,
+    refinement: usize,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
-    let optimize = Optimize { threads: threads(workers)?, ..optimizer(evaluations, seed, measure, symmetry)? };
+    let optimize =
+        Optimize { threads: threads(workers)?, ..optimizer(evaluations, seed, measure, symmetry, refinement)? };
     let set = sample_set("start", start)?;
     let begin = Instant::now();
     let found = run(py, true, progress, |p| optimize.run(&set, p))?;
@@ -776,7 +782,9 @@ fn optimize_chains(evaluations: usize, seed: u64, measure: &str, symmetry: &str,
     if evaluations == 0 {
         return Err(PyValueError::new_err("evaluations: at least one evaluation"));
     }
-    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
+    // The refinement runs after the chains (in `optimize_best`): it changes neither their
+    // number nor the checks.
+    let optimize = optimizer(evaluations, seed, measure, symmetry, 0)?;
     if let Some(n) = n {
         optimize.check(n).map_err(python_error)?;
     }
@@ -796,16 +804,17 @@ fn optimize_chain<'py>(
     measure: &str,
     symmetry: &str,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, usize)> {
-    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
+    let optimize = optimizer(evaluations, seed, measure, symmetry, 0)?;
     let set = sample_set("start", start)?;
     let found = run(py, true, None, |p| optimize.chain(&set, chain, p))?;
     Ok((points_array(py, &found.points), found.value, found.evaluations))
 }
 
-/// The result of an optimisation run from its chains, in order: `(points, result)`, as
-/// [`optimize`] returns.
+/// The result of an optimisation run from its chains, in order, after the minimax refinement of
+/// the best: `(points, result)`, as [`optimize`] returns.
 #[pyfunction]
-#[pyo3(signature = (evaluations, seed, chains, seconds, measure="halfplane", symmetry="auto"))]
+#[pyo3(signature = (evaluations, seed, chains, seconds, measure="halfplane", symmetry="auto", refinement=200))]
+#[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn optimize_best<'py>(
     py: Python<'py>,
     evaluations: usize,
@@ -814,8 +823,9 @@ fn optimize_best<'py>(
     seconds: f64,
     measure: &str,
     symmetry: &str,
+    refinement: usize,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
-    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
+    let optimize = optimizer(evaluations, seed, measure, symmetry, refinement)?;
     let chains = chains
         .into_iter()
         .enumerate()
@@ -824,7 +834,7 @@ fn optimize_best<'py>(
             Ok(jaggies::search::Chain { points: set.points().to_vec(), value, evaluations })
         })
         .collect::<PyResult<Vec<_>>>()?;
-    let found = optimize.best_of_chains(chains).map_err(python_error)?;
+    let found = run(py, true, None, |p| optimize.best_of_chains(chains, p))?;
     let points = points_array(py, &found.points);
     Ok((points, found_result(found, seconds)))
 }
@@ -837,11 +847,12 @@ fn atlas_budget(
     seed: u64,
     measure: &str,
     symmetry: &str,
+    refinement: usize,
 ) -> PyResult<jaggies::atlas::Budget> {
-    let optimize = optimizer(evaluations, seed, measure, symmetry)?;
+    let optimize = optimizer(evaluations, seed, measure, symmetry, refinement)?;
     jaggies::sampling::check_points(n).map_err(python_error)?;
     optimize.check(n).map_err(python_error)?;
-    Ok(jaggies::atlas::Budget { evaluations, seed, measure: optimize.measure, symmetry: optimize.symmetry })
+    Ok(jaggies::atlas::Budget { evaluations, seed, measure: optimize.measure, symmetry: optimize.symmetry, refinement })
 }
 
 /// Whether an atlas build must search size `n`: false when `existing` (the text of the entry
@@ -849,7 +860,8 @@ fn atlas_budget(
 /// and an existing entry must be an entry of this measure and size whose claims hold exactly:
 /// a `ValueError` naming the file and line otherwise.
 #[pyfunction]
-#[pyo3(signature = (n, evaluations, seed, measure, symmetry, name, existing=None))]
+#[pyo3(signature = (n, evaluations, seed, measure, symmetry, name, existing=None, refinement=200))]
+#[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn atlas_plan(
     n: usize,
     evaluations: usize,
@@ -858,8 +870,9 @@ fn atlas_plan(
     symmetry: &str,
     name: &str,
     existing: Option<&str>,
+    refinement: usize,
 ) -> PyResult<bool> {
-    let budget = atlas_budget(n, evaluations, seed, measure, symmetry)?;
+    let budget = atlas_budget(n, evaluations, seed, measure, symmetry, refinement)?;
     let Some(text) = existing else { return Ok(true) };
     let entry = atlas_entry(name, text)?;
     if entry.measure != budget.measure || entry.n() != n {
@@ -885,7 +898,8 @@ fn atlas_entry(name: &str, text: &str) -> PyResult<jaggies::atlas::Entry> {
 /// as the text of its file; without the GIL, on `workers` threads (-1 or None: all cores). The entry
 /// never depends on them.
 #[pyfunction]
-#[pyo3(signature = (n, evaluations, seed, measure, symmetry, workers))]
+#[pyo3(signature = (n, evaluations, seed, measure, symmetry, workers, refinement=200))]
+#[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn atlas_search(
     py: Python<'_>,
     n: usize,
@@ -894,8 +908,9 @@ fn atlas_search(
     measure: &str,
     symmetry: &str,
     workers: Option<i64>,
+    refinement: usize,
 ) -> PyResult<String> {
-    let budget = atlas_budget(n, evaluations, seed, measure, symmetry)?;
+    let budget = atlas_budget(n, evaluations, seed, measure, symmetry, refinement)?;
     let threads = threads(workers)?;
     let entry = run(py, true, None, |p| jaggies::parallel::with_threads(threads, || budget.search(n, p))?)?;
     Ok(entry.to_text())

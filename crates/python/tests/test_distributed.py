@@ -184,25 +184,31 @@ def test_a_bad_search_is_refused_before_anything_is_submitted(client):
 
 
 @pytest.mark.parametrize(
-    "measure, evaluations, symmetry",
+    "measure, evaluations, symmetry, refinement",
     [
-        ("halfplane", 203, "auto"),
-        ("halfplane", 203, "none"),
-        ("halfplane", 150, "quarter-turn"),
-        ("star", 90, "auto"),
-        ("l2-star", 40, "auto"),
+        ("halfplane", 203, "auto", 200),
+        ("halfplane", 203, "auto", 0),
+        ("halfplane", 203, "none", 30),
+        ("halfplane", 150, "quarter-turn", 200),
+        ("star", 90, "auto", 200),
+        ("l2-star", 40, "auto", 200),
     ],
 )
-def test_an_optimisation_split_over_the_cluster_is_the_local_one(client, measure, evaluations, symmetry):
+def test_an_optimisation_split_over_the_cluster_is_the_local_one(client, measure, evaluations, symmetry, refinement):
     from jaggies import distributed as jd
 
     start = jaggies.sample("random", 12, seed=4)
-    points, result = jd.optimize(start, evaluations, seed=9, measure=measure, symmetry=symmetry, client=client)
+    points, result = jd.optimize(
+        start, evaluations, seed=9, measure=measure, symmetry=symmetry, refinement=refinement, client=client
+    )
     local_points, local = jaggies.optimize(
-        start=start, evaluations=evaluations, seed=9, measure=measure, symmetry=symmetry
+        start=start, evaluations=evaluations, seed=9, measure=measure, symmetry=symmetry, refinement=refinement
     )
     assert np.array_equal(points, local_points)
-    assert result.value == local.value and result.evaluations == local.evaluations == evaluations
+    assert result.value == local.value and result.evaluations == local.evaluations
+    # The refinement spends at most its own evaluations, after the chains', on the half-plane only.
+    most = evaluations + (refinement if measure == "halfplane" else 0)
+    assert evaluations <= result.evaluations <= most
     assert without_time(result.to_dict()) == without_time(local.to_dict())
 
 

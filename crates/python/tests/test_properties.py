@@ -102,6 +102,17 @@ def test_optimize_equals_the_command_line(cli, tmp_path):
         assert code == 0, err
         _, result = jaggies.optimize(12, kind="cmj", evaluations=300, seed=5, symmetry=symmetry)
         assert result.to_dict()["points"] == json.loads(out)["points"], symmetry
+    # The minimax refinement, the same through both front ends.
+    for refinement in ["0", "40"]:
+        code, out, err = run_cli(
+            cli, "optimize", "-n", "20", "--kind", "cmj", "--evaluations", "500", "--seed", "3", "--refinement", refinement, "--json"
+        )
+        assert code == 0, err
+        _, result = jaggies.optimize(20, kind="cmj", evaluations=500, seed=3, refinement=int(refinement))
+        assert result.to_dict()["points"] == json.loads(out)["points"], refinement
+        assert result.evaluations == json.loads(out)["evaluations"]
+    with pytest.raises(ValueError, match="refinement"):
+        jaggies.optimize(12, kind="cmj", evaluations=30, refinement=-1)
     code, _, err = run_cli(cli, "optimize", "-n", "10", "--kind", "cmj", "--evaluations", "30", "--symmetry", "quarter-turn")
     assert code == 2 and "n mod 4" in err
     with pytest.raises(ValueError, match="n mod 4"):

@@ -147,7 +147,11 @@ def test_progress_reports_every_unit(n):
     jaggies.search("jittered", 16, 300, progress=done.append)
     assert sum(done) == 300
     done.clear()
-    jaggies.optimize(9, kind="random", evaluations=250, progress=done.append)
+    _, result = jaggies.optimize(9, kind="random", evaluations=250, progress=done.append)
+    # The chains' evaluations, then the refinement's (at most 200 more).
+    assert sum(done) == result.evaluations and 250 <= result.evaluations <= 450
+    done.clear()
+    jaggies.optimize(9, kind="random", evaluations=250, refinement=0, progress=done.append)
     assert sum(done) == 250
 
 

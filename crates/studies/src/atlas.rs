@@ -547,6 +547,7 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
             threads: None,
             measure: budget.measure,
             symmetry: budget.symmetry,
+            refinement: budget.refinement,
         }
         .run(&start, progress)?;
         add(&found.points, &format!("run {run} (seed {seed})"), &mut members)?;

@@ -171,6 +171,7 @@ impl Comparison {
                     threads: None,
                     measure,
                     symmetry: jaggies::search::Symmetry::None,
+                    refinement: 0,
                 };
                 best.push(
                     BestOf { kind: Kind::Jittered, n, candidates: k, seed: s, threads: None, measure }.run(progress)?,

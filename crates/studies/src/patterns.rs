@@ -98,6 +98,7 @@ fn fixed_set(
                 threads: None,
                 measure: Default::default(),
                 symmetry: jaggies::search::Symmetry::None,
+                refinement: 0,
             }
             .run(&start, progress)?
             .points)

@@ -187,8 +187,14 @@ impl Study {
         sets.push((format!("best of {k} jittered"), best.run(progress)?.points));
         let start = generate(Kind::Jittered, n, 0)?;
         for measure in [Measure::HalfPlane, Measure::RandomEdge, Measure::Star] {
-            let optimize =
-                Optimize { evaluations: k, seed: 0, threads: None, measure, symmetry: jaggies::search::Symmetry::None };
+            let optimize = Optimize {
+                evaluations: k,
+                seed: 0,
+                threads: None,
+                measure,
+                symmetry: jaggies::search::Symmetry::None,
+                refinement: 0,
+            };
             sets.push((format!("optimised for {measure}"), optimize.run(&start, progress)?.points));
         }
         Ok(sets)

@@ -47,6 +47,10 @@ pub struct PoolArgs {
     /// half-turn, quarter-turn.
     #[arg(long, default_value = "auto", value_parser = crate::commands::search::symmetry_parser())]
     pub symmetry: jaggies::search::Symmetry,
+    /// At most this many more exact evaluations per optimisation for the minimax refinement of
+    /// its best set (the half-plane measure); 0 for none.
+    #[arg(long, default_value_t = jaggies::search::REFINEMENT)]
+    pub refinement: usize,
     #[command(flatten)]
     pub seed: crate::args::SeedArg,
 }
@@ -118,6 +122,10 @@ pub struct BuildArgs {
     /// half-turn, quarter-turn.
     #[arg(long, default_value = "auto", value_parser = crate::commands::search::symmetry_parser())]
     pub symmetry: jaggies::search::Symmetry,
+    /// At most this many more exact evaluations per optimisation for the minimax refinement of
+    /// its best set (the half-plane measure); 0 for none.
+    #[arg(long, default_value_t = jaggies::search::REFINEMENT)]
+    pub refinement: usize,
     #[command(flatten)]
     pub seed: crate::args::SeedArg,
 }
@@ -185,14 +193,19 @@ pub fn run(args: &Args) -> Result<()> {
 }
 
 fn build(args: &BuildArgs) -> Result<()> {
-    let budget =
-        Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure, symmetry: args.symmetry };
+    let budget = Budget {
+        evaluations: args.budget,
+        seed: args.seed.seed,
+        measure: args.measure,
+        symmetry: args.symmetry,
+        refinement: args.refinement,
+    };
     if args.budget == 0 {
         return Err(input("--budget: at least one evaluation"));
     }
     let directory = args.dir.join(args.measure.name());
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
-    let units = args.sizes.0.len() as u64 * (args.budget + studies_atlas::START_CANDIDATES) as u64;
+    let units = args.sizes.0.len() as u64 * budget.most_evaluations() as u64;
     let bar = progress::bar(units, "building the atlas");
     let mut lines = String::new();
     for &n in &args.sizes.0 {
@@ -211,7 +224,7 @@ fn build(args: &BuildArgs) -> Result<()> {
                 format!("{}: {} kept (the search found {found})\n", path.display(), entry.value)
             }
             Built::Skipped { entry } => {
-                jaggies::Progress::advance(&bar, args.budget as u64 + studies_atlas::START_CANDIDATES as u64);
+                jaggies::Progress::advance(&bar, budget.most_evaluations() as u64);
                 format!("{}: {} (already built with this budget and seed)\n", path.display(), entry.value)
             }
         };
@@ -334,11 +347,16 @@ fn export(args: &ExportArgs) -> Result<()> {
 }
 
 fn pool(args: &PoolArgs) -> Result<()> {
-    let budget =
-        Budget { evaluations: args.budget, seed: args.seed.seed, measure: args.measure, symmetry: args.symmetry };
+    let budget = Budget {
+        evaluations: args.budget,
+        seed: args.seed.seed,
+        measure: args.measure,
+        symmetry: args.symmetry,
+        refinement: args.refinement,
+    };
     let directory = args.dir.join("pools").join(args.measure.name());
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
-    let units = args.sizes.0.len() as u64 * args.runs * (args.budget + studies_atlas::START_CANDIDATES) as u64;
+    let units = args.sizes.0.len() as u64 * args.runs * budget.most_evaluations() as u64;
     let bar = progress::bar(units.max(1), "building the pools");
     let mut lines = String::new();
     for &n in &args.sizes.0 {

@@ -64,6 +64,10 @@ pub struct OptimizeArgs {
     /// and free chains; the strongest), none (the plain annealing), half-turn, quarter-turn.
     #[arg(long, default_value = "auto", value_parser = symmetry_parser())]
     pub symmetry: Symmetry,
+    /// At most this many more exact evaluations, after the annealing, for the minimax refinement
+    /// of the best set (the half-plane measure; it stops when it converges); 0 for none.
+    #[arg(long, default_value_t = jaggies::search::REFINEMENT)]
+    pub refinement: usize,
     #[command(flatten)]
     pub run: RunArgs,
 }
@@ -155,20 +159,23 @@ pub fn run_optimize(args: &OptimizeArgs) -> Result<()> {
     };
     let out = args.run.out.as_deref().map(OutputFile::prepare).transpose()?;
     let start = Instant::now();
-    let bar = progress::bar(args.evaluations as u64, "optimising");
+    let refinement = if args.run.measure == jaggies::Measure::HalfPlane { args.refinement } else { 0 };
+    let bar = progress::bar((args.evaluations + refinement) as u64, "optimising");
     let found = Optimize {
         evaluations: args.evaluations,
         seed,
         threads: None,
         measure: args.run.measure,
         symmetry: args.symmetry,
+        refinement: args.refinement,
     }
     .run(&start_points, &bar)?;
     bar.finish_and_clear();
     let what = format!(
         "optimised from {origin} with {} evaluations, seed {seed}, symmetry {}",
-        args.evaluations, args.symmetry
+        found.evaluations, args.symmetry
     );
-    let extra = json!({ "start": origin, "seed": seed, "symmetry": args.symmetry.name() });
+    let extra =
+        json!({ "start": origin, "seed": seed, "symmetry": args.symmetry.name(), "refinement": args.refinement });
     report(&found, &what, extra, &args.run, out, start.elapsed().as_secs_f64())
 }

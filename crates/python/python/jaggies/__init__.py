@@ -368,6 +368,7 @@ def optimize(
     progress: ProgressLike = False,
     measure: str = "halfplane",
     symmetry: str = "auto",
+    refinement: int = 200,
 ) -> Tuple[np.ndarray, Result]:
     """Improves a set on a measure; as ``jaggies optimize``: simulated annealing for the exact
     ones (``halfplane``, ``star``), gradient descent for the smooth ones.
@@ -376,7 +377,8 @@ def optimize(
     ``evaluations`` evaluations. Returns ``(points, result)``. ``symmetry`` is the rotation the
     half-plane annealing keeps: ``"auto"`` (a portfolio of quarter-turn, half-turn and free
     chains, the strongest), ``"none"`` (the plain annealing), ``"half-turn"``,
-    ``"quarter-turn"``.
+    ``"quarter-turn"``. ``refinement`` is the most evaluations, after the annealing and on top
+    of ``evaluations``, of the minimax refinement of the best half-plane set (0 for none).
 
     Examples
     --------
@@ -394,9 +396,14 @@ def optimize(
     elif n is not None and _rows(start) != n:
         raise ValueError(f"n: the start has {_rows(start)} points, not {n}")
     evaluations = _count("evaluations", evaluations)
-    bar, close = _progress(progress, evaluations, f"optimising ({evaluations} evaluations)")
+    refinement = _count("refinement", refinement)
+    measure = _method(measure)
+    most = evaluations + (refinement if measure == "halfplane" else 0)
+    bar, close = _progress(progress, most, f"optimising ({evaluations} evaluations)")
     try:
-        return _jaggies.optimize(start, evaluations, seed, _workers(workers), bar, _method(measure), symmetry)
+        return _jaggies.optimize(
+            start, evaluations, seed, _workers(workers), bar, measure, symmetry, refinement
+        )
     finally:
         close()
 

@@ -124,6 +124,7 @@ def optimize_best(
     seconds: float,
     measure: str = "halfplane",
     symmetry: str = "auto",
+    refinement: int = 200,
 ) -> Tuple[np.ndarray, Result]: ...
 def optimize(
     start: Any,
@@ -133,11 +134,21 @@ def optimize(
     progress: Optional[Callable[[int], Any]],
     measure: str = "halfplane",
     symmetry: str = "auto",
+    refinement: int = 200,
 ) -> Tuple[npt.NDArray[np.float64], Result]: ...
 def atlas_plan(
-    n: int, evaluations: int, seed: int, measure: str, symmetry: str, name: str, existing: Optional[str] = None
+    n: int,
+    evaluations: int,
+    seed: int,
+    measure: str,
+    symmetry: str,
+    name: str,
+    existing: Optional[str] = None,
+    refinement: int = 200,
 ) -> bool: ...
-def atlas_search(n: int, evaluations: int, seed: int, measure: str, symmetry: str, workers: Optional[int]) -> str: ...
+def atlas_search(
+    n: int, evaluations: int, seed: int, measure: str, symmetry: str, workers: Optional[int], refinement: int = 200
+) -> str: ...
 def atlas_improves(new: str, old: str) -> bool: ...
 def atlas_value(text: str) -> float: ...
 @final

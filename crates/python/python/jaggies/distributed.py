@@ -171,11 +171,12 @@ def optimize(
     seed: int = 0,
     measure: str = "halfplane",
     symmetry: str = "auto",
+    refinement: int = 200,
     client: Optional[Client] = None,
 ) -> Tuple[np.ndarray, Result]:
     """Improves ``start`` (an ``(n, 2)`` array) as :func:`jaggies.optimize` with an integer
-    ``seed`` does, one task per annealing chain (four; one for the smooth measures); the same set
-    and result bit for bit.
+    ``seed`` does, one task per annealing chain (four; one for the smooth measures), then the
+    minimax refinement of the best here; the same set and result bit for bit.
 
     The arguments are checked here, before anything is submitted. Interrupting cancels the tasks.
     """
@@ -194,12 +195,14 @@ def optimize(
         except BaseException:
             c.cancel(futures)
             raise
-    return _jaggies.optimize_best(evaluations, seed, results, time.perf_counter() - started, measure, symmetry)
+    return _jaggies.optimize_best(
+        evaluations, seed, results, time.perf_counter() - started, measure, symmetry, refinement
+    )
 
 
-def atlas_task(n: int, evaluations: int, seed: int, measure: str, symmetry: str) -> str:
+def atlas_task(n: int, evaluations: int, seed: int, measure: str, symmetry: str, refinement: int = 200) -> str:
     """One task of a split atlas build: the entry text of size ``n``, on one thread."""
-    return _jaggies.atlas_search(n, evaluations, seed, measure, symmetry, 1)
+    return _jaggies.atlas_search(n, evaluations, seed, measure, symmetry, 1, refinement)
 
 
 def _write_atomically(path: str, text: str) -> None:
@@ -242,6 +245,7 @@ def atlas_build(
     seed: int = 0,
     measure: str = "halfplane",
     symmetry: str = "auto",
+    refinement: int = 200,
     client: Optional[Client] = None,
 ) -> List[Dict[str, Any]]:
     """``jaggies atlas build --dir DIRECTORY --sizes ... --budget EVALUATIONS``, one task per size.
@@ -269,12 +273,12 @@ def atlas_build(
             pass
         except OSError as e:
             raise ValueError(f"{path}: cannot read: {e.strerror}") from None
-        needed = _jaggies.atlas_plan(int(n), evaluations, seed, measure, symmetry, path, existing)
+        needed = _jaggies.atlas_plan(int(n), evaluations, seed, measure, symmetry, path, existing, refinement)
         plans.append((int(n), path, existing, needed))
     records: List[Dict[str, Any]] = []
     with _client(client) as c:
         futures = {
-            n: c.submit(atlas_task, n, evaluations, seed, measure, symmetry, pure=False)
+            n: c.submit(atlas_task, n, evaluations, seed, measure, symmetry, refinement, pure=False)
             for n, _, _, needed in plans
             if needed
         }
@@ -322,6 +326,9 @@ def main(argv: Optional[List[str]] = None) -> int:
     atlas.add_argument("--seed", type=int, default=0, help="seed of the search (default 0)")
     atlas.add_argument("--measure", default="halfplane", help="the measure (default halfplane)")
     atlas.add_argument("--symmetry", default="auto", help="the optimiser's symmetry (default auto)")
+    atlas.add_argument(
+        "--refinement", type=int, default=200, help="most evaluations of the minimax refinement (default 200)"
+    )
     args = parser.parse_args(argv)
     if (args.file is None) == (args.atlas is None):
         parser.error("give a sample FILE, or --atlas DIR with --sizes and --budget, and not both")
@@ -338,6 +345,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                     seed=args.seed,
                     measure=args.measure,
                     symmetry=args.symmetry,
+                    refinement=args.refinement,
                     client=client,
                 )
                 for r in records:

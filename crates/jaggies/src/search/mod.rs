@@ -39,6 +39,13 @@
 //! unchanged (it draws `u` only for worse candidates), so that the atlas entries it made still
 //! reproduce from their commands.
 //!
+//! *Minimax refinement* ([`Optimize::refinement`], the `minimax` module). Annealing ends within
+//! its last step of a local minimum. After the chains, the best set is refined by trust-region
+//! linear programs on its near-maximal lines, each step kept only when the exact value falls: it
+//! gains 0.2% at n = 64 and 0.4% at 256 over the annealing's best, for a second or a few
+//! (docs/benchmarks.md, "The optimiser"). It runs once, on the calling thread, so that a run split
+//! by chains over machines ends the same.
+//!
 //! *Other measures* ([`Measure`]). Both take the measure to minimise. Best-of-K ranks the
 //! candidates by it. The optimiser anneals the exact ones (`halfplane`, and `star`, whose moves
 //! push the points on the witness box's far edges across them) and descends the smooth ones
@@ -51,6 +58,8 @@
 //! evaluation (per thread) when their progress asks.
 //!
 //! *Complexity.* `O(E · n² log n)` for `E` evaluations: a search is the discrepancy's inner loop.
+
+mod minimax;
 
 use crate::discrepancy::{Discrepancy, Evaluator};
 use crate::error::Error;
@@ -239,10 +248,18 @@ pub const CHAINS: usize = 4;
 ///
 /// ```
 /// use jaggies::sampling::{generate, Kind};
-/// use jaggies::{progress::Quiet, search::Optimize};
+/// use jaggies::{progress::Quiet, search::{Optimize, REFINEMENT}};
 ///
 /// let start = generate(Kind::Random, 12, 3).unwrap();
-/// let found = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default(), symmetry: Default::default() }.run(&start, &Quiet).unwrap();
+/// let optimize = Optimize {
+///     evaluations: 400,
+///     seed: 7,
+///     threads: None,
+///     measure: Default::default(),
+///     symmetry: Default::default(),
+///     refinement: REFINEMENT,
+/// };
+/// let found = optimize.run(&start, &Quiet).unwrap();
 /// assert!(found.discrepancy.value < jaggies::discrepancy(&start).value);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -259,7 +276,16 @@ pub struct Optimize {
     /// strongest, [`Symmetry::None`] for the plain annealing. Rotations leave only the half-plane
     /// measure unchanged: the others take `None` or `Auto`.
     pub symmetry: Symmetry,
+    /// Exact evaluations, after the chains and on top of `evaluations`, for the minimax
+    /// refinement of the best set: at most this many (it stops when it converges, typically
+    /// after 40 to 80), 0 for none. [`REFINEMENT`] is the front ends' default. The half-plane
+    /// measure only: the others spend nothing on it.
+    pub refinement: usize,
 }
+
+/// The front ends' default [`Optimize::refinement`]: enough for the refinement to converge at
+/// n = 16 to 256 (docs/benchmarks.md, "The optimiser").
+pub const REFINEMENT: usize = 200;
 
 impl Optimize {
     /// Optimises from `start`, reporting each evaluation to `progress`: its [`Optimize::chains`]
@@ -269,7 +295,7 @@ impl Optimize {
         let chains: Vec<Chain> = crate::parallel::with_threads(self.threads, || {
             (0..self.chains()).into_par_iter().map(|c| self.chain_of(start, c, progress)).collect::<Result<_, _>>()
         })??;
-        self.best_of_chains(chains)
+        self.best_of_chains(chains, progress)
     }
 
     /// The independent chains of a run: a run can be split by chains over machines (one chain
@@ -279,12 +305,19 @@ impl Optimize {
     ///
     /// ```
     /// use jaggies::sampling::{generate, Kind};
-    /// use jaggies::{progress::Quiet, search::Optimize};
+    /// use jaggies::{progress::Quiet, search::{Optimize, REFINEMENT}};
     ///
     /// let start = generate(Kind::Random, 12, 3).unwrap();
-    /// let optimize = Optimize { evaluations: 400, seed: 7, threads: None, measure: Default::default(), symmetry: Default::default() };
+    /// let optimize = Optimize {
+    ///     evaluations: 400,
+    ///     seed: 7,
+    ///     threads: None,
+    ///     measure: Default::default(),
+    ///     symmetry: Default::default(),
+    ///     refinement: REFINEMENT,
+    /// };
     /// let chains = (0..optimize.chains()).map(|c| optimize.chain(&start, c, &Quiet).unwrap()).collect();
-    /// assert_eq!(optimize.best_of_chains(chains).unwrap(), optimize.run(&start, &Quiet).unwrap());
+    /// assert_eq!(optimize.best_of_chains(chains, &Quiet).unwrap(), optimize.run(&start, &Quiet).unwrap());
     /// ```
     pub fn chains(&self) -> usize {
         if self.measure.is_smooth() {
@@ -307,9 +340,10 @@ impl Optimize {
         self.chain_of(start, c, progress)
     }
 
-    /// The result of a run from all its chains, in order (the first of the best on a tie): what
-    /// [`Optimize::run`] returns.
-    pub fn best_of_chains(&self, chains: Vec<Chain>) -> Result<Found, Error> {
+    /// The result of a run from all its chains, in order (the first of the best on a tie), after
+    /// the minimax refinement ([`Optimize::refinement`], reporting its evaluations to `progress`):
+    /// what [`Optimize::run`] returns.
+    pub fn best_of_chains(&self, chains: Vec<Chain>, progress: &dyn Progress) -> Result<Found, Error> {
         self.check_settings()?;
         if chains.len() != self.chains() {
             return Err(Error::InvalidArgument {
@@ -319,7 +353,11 @@ impl Optimize {
         }
         let spent = chains.iter().map(|c| c.evaluations).sum();
         let best = chains.into_iter().reduce(|a, b| if b.value < a.value { b } else { a }).expect("at least one chain");
-        Ok(Found::of(best.points, self.measure, spent))
+        if self.measure != Measure::HalfPlane || self.refinement == 0 {
+            return Ok(Found::of(best.points, self.measure, spent));
+        }
+        let refined = minimax::refine(&best.points, best.value, self.refinement, &mut Evaluator::new(), progress)?;
+        Ok(Found::of(refined.points, self.measure, spent + refined.evaluations))
     }
 
     /// Whether a run of these settings can start from `n` points: the errors [`Optimize::run`]
@@ -330,7 +368,14 @@ impl Optimize {
     /// ```
     /// use jaggies::search::{Optimize, Symmetry};
     ///
-    /// let optimize = Optimize { evaluations: 10, seed: 0, threads: None, measure: Default::default(), symmetry: Symmetry::QuarterTurn };
+    /// let optimize = Optimize {
+    ///     evaluations: 10,
+    ///     seed: 0,
+    ///     threads: None,
+    ///     measure: Default::default(),
+    ///     symmetry: Symmetry::QuarterTurn,
+    ///     refinement: 0,
+    /// };
     /// assert!(optimize.check(16).is_ok());
     /// assert!(optimize.check(18).is_err());
     /// ```
@@ -899,7 +944,8 @@ mod tests {
                 seed: 0,
                 threads: None,
                 measure: Measure::HalfPlane,
-                symmetry: Symmetry::None
+                symmetry: Symmetry::None,
+                refinement: 0
             }
             .run(&start, &stop),
             Err(Error::Cancelled)
@@ -909,7 +955,8 @@ mod tests {
             seed: 0,
             threads: None,
             measure: Measure::HalfPlane,
-            symmetry: Symmetry::None
+            symmetry: Symmetry::None,
+            refinement: 0
         }
         .run(&start, &Quiet)
         .is_err());
@@ -933,6 +980,7 @@ mod tests {
             threads: None,
             measure: Measure::HalfPlane,
             symmetry: Symmetry::None,
+            refinement: REFINEMENT,
         }
         .run(&start, &Quiet)
         .unwrap();
@@ -960,19 +1008,30 @@ mod tests {
     #[test]
     fn optimize_improves_on_its_start_by_an_independent_count_whatever_the_threads() {
         // The plain annealing, then the symmetric portfolio on the small kernel (16, 19 points)
-        // and on the sweep (70).
-        for (n, symmetry, factor) in
-            [(12, Symmetry::None, 0.8), (16, Symmetry::Auto, 1.0), (19, Symmetry::Auto, 1.0), (70, Symmetry::Auto, 1.0)]
-        {
+        // and on the sweep (70), with and without the minimax refinement.
+        for (n, symmetry, refinement, factor) in [
+            (12, Symmetry::None, 0, 0.8),
+            (12, Symmetry::None, 30, 0.8),
+            (16, Symmetry::Auto, 0, 1.0),
+            (19, Symmetry::Auto, 30, 1.0),
+            (70, Symmetry::Auto, 30, 1.0),
+        ] {
             let start = generate(Kind::Random, n, 3).unwrap();
             let optimize = |threads| {
-                Optimize { evaluations: 400, seed: 7, threads: Some(threads), measure: Measure::HalfPlane, symmetry }
-                    .run(&start, &Quiet)
-                    .unwrap()
+                Optimize {
+                    evaluations: 400,
+                    seed: 7,
+                    threads: Some(threads),
+                    measure: Measure::HalfPlane,
+                    symmetry,
+                    refinement,
+                }
+                .run(&start, &Quiet)
+                .unwrap()
             };
             let a = optimize(1);
             assert_eq!(a, optimize(2));
-            assert_eq!(a.evaluations, 400);
+            assert!((400..=400 + refinement).contains(&a.evaluations), "n = {n}: {} evaluations", a.evaluations);
             // The brute-force oracle, not the optimiser's own evaluator, judges the improvement.
             let before = brute::discrepancy(&start);
             let after = brute::discrepancy(&SampleSet::new(a.points.clone()).unwrap());
@@ -1102,7 +1161,14 @@ mod tests {
 
     #[test]
     fn symmetries_are_checked_against_the_measure_and_the_size() {
-        let optimize = |symmetry, measure| Optimize { evaluations: 200, seed: 3, threads: None, measure, symmetry };
+        let optimize = |symmetry, measure| Optimize {
+            evaluations: 200,
+            seed: 3,
+            threads: None,
+            measure,
+            symmetry,
+            refinement: 20,
+        };
         let start = generate(Kind::Jittered, 18, 0).unwrap();
         assert!(matches!(
             optimize(Symmetry::QuarterTurn, Measure::HalfPlane).run(&start, &Quiet),
