@@ -102,6 +102,26 @@ fn the_atlas_in_the_binary_is_the_repository_atlas() {
 }
 
 #[test]
+fn an_entrys_command_reproduces_it_byte_for_byte() {
+    // The refined symmetric annealing (3), the refined plain annealing (5), a grid entry made
+    // without the refinement (4), and an entry of each other measure: each header's command, run
+    // into an empty atlas, writes the same file.
+    for (measure, n) in [("halfplane", 3), ("halfplane", 4), ("halfplane", 5), ("star", 3), ("random-edge", 6)] {
+        let name = format!("{measure}/n{n:03}.txt");
+        let entry = std::fs::read_to_string(repository_atlas().join(&name)).unwrap();
+        let command = header(&entry, "command");
+        let arguments: Vec<&str> = command.strip_prefix("jaggies ").expect("a jaggies command").split(' ').collect();
+        let dir = temporary_atlas(&format!("reproduce-{measure}-{n}"));
+        let mut all = arguments.clone();
+        all.extend(["--dir", dir.to_str().unwrap()]);
+        let o = jaggies(&all, "");
+        assert_eq!(o.status.code(), Some(0), "{command}: {}", text(&o).1);
+        assert_eq!(std::fs::read_to_string(dir.join(&name)).unwrap(), entry, "{command}");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+#[test]
 fn building_only_ever_lowers_an_entry() {
     let dir = temporary_atlas("build");
     let d = dir.to_str().unwrap();

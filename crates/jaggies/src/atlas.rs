@@ -317,9 +317,12 @@ impl Budget {
     /// The entry's `budget`: what was spent (at most, for the refinement, which stops when it
     /// converges).
     pub fn spent(&self) -> String {
-        let refinement =
-            if self.refines() { format!(" + at most {} of refinement", self.refinement) } else { String::new() };
-        format!("{START_CANDIDATES} + {}{refinement} evaluations", self.evaluations)
+        let refinement = if self.refines() {
+            format!(", then at most {} of minimax refinement", self.refinement)
+        } else {
+            String::new()
+        };
+        format!("{START_CANDIDATES} + {} evaluations{refinement}", self.evaluations)
     }
 
     /// The options of `jaggies atlas build` that reproduce this budget.

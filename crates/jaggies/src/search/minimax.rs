@@ -374,11 +374,16 @@ mod tests {
             Point::new(0.0, 0.5),
             Point::new(0.2, 1.0),
         ];
+        let random = generate(Kind::Random, 24, 7).unwrap().into_points();
+        // Tiny coordinates: the whole set within 1e-300 (and within subnormals) of the origin.
+        let scaled = |by: f64| random.iter().map(|p| Point::new(p.x * by, p.y * by)).collect::<Vec<_>>();
         vec![
             ("grid", grid),
             ("duplicates", duplicates),
             ("edges", edges),
-            ("random", generate(Kind::Random, 24, 7).unwrap().into_points()),
+            ("tiny", scaled(1e-300)),
+            ("subnormal", scaled(1e-310)),
+            ("random", random),
         ]
     }
 
