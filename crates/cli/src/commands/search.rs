@@ -57,7 +57,7 @@ pub struct OptimizeArgs {
     /// Start from a set of this pattern (drawn with --seed).
     #[arg(long, value_parser = kind_parser())]
     pub kind: Option<Kind>,
-    /// Exact evaluations to spend (at least 1).
+    /// Exact evaluations of the annealing (at least 1); the refinement's come on top.
     #[arg(long)]
     pub evaluations: usize,
     /// The rotation symmetry the annealing keeps: auto (a portfolio of quarter-turn, half-turn
@@ -65,7 +65,8 @@ pub struct OptimizeArgs {
     #[arg(long, default_value = "auto", value_parser = symmetry_parser())]
     pub symmetry: Symmetry,
     /// At most this many more exact evaluations, after the annealing, for the minimax refinement
-    /// of the best set (the half-plane measure; it stops when it converges); 0 for none.
+    /// of the best set (the half-plane measure; it stops when it converges); 0 for none. Each
+    /// step also solves a linear program: about 0.01 s at n = 64, 0.2 s at 256, 1 s at 1,000.
     #[arg(long, default_value_t = jaggies::search::REFINEMENT)]
     pub refinement: usize,
     #[command(flatten)]

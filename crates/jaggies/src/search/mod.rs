@@ -244,7 +244,8 @@ pub fn candidate_seed(seed: u64, k: usize) -> u64 {
 pub const CHAINS: usize = 4;
 
 /// Improves a set by simulated annealing on its exact discrepancy (see the design note), spending
-/// `evaluations` exact evaluations in all; the points stay in the pixel.
+/// `evaluations` exact evaluations on its chains, then at most `refinement` more on the minimax
+/// refinement of their best set; the points stay in the pixel.
 ///
 /// ```
 /// use jaggies::sampling::{generate, Kind};
@@ -264,7 +265,7 @@ pub const CHAINS: usize = 4;
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Optimize {
-    /// Exact evaluations to spend (at least 1).
+    /// Exact evaluations of the chains (at least 1).
     pub evaluations: usize,
     /// Seed of the chains' random moves.
     pub seed: u64,
@@ -278,8 +279,9 @@ pub struct Optimize {
     pub symmetry: Symmetry,
     /// Exact evaluations, after the chains and on top of `evaluations`, for the minimax
     /// refinement of the best set: at most this many (it stops when it converges, typically
-    /// after 40 to 80), 0 for none. [`REFINEMENT`] is the front ends' default. The half-plane
-    /// measure only: the others spend nothing on it.
+    /// after 40 to 80), 0 for none. [`REFINEMENT`] is the front ends' default. A step costs an
+    /// evaluation and a linear program: about 0.01 s at n = 64, 0.2 s at 256 and 1 s at 1,000.
+    /// The half-plane measure only: the others spend nothing on it.
     pub refinement: usize,
 }
 
