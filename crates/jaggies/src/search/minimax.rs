@@ -41,7 +41,8 @@
 //!
 //! *Complexity.* Per step: `O(n² log n)` exact comparisons for the lines, one linear program of at
 //! most `4n + 64` rows over at most `2n + 1` columns, and one exact evaluation (counted in the
-//! budget). It converges in some 40 to 80 steps at n = 16 to 256 (docs/benchmarks.md).
+//! budget). It converges in 40 to 60 steps at n = 16 and 64, and about 130 at 256
+//! (docs/benchmarks.md).
 //!
 //! *References.* K. Madsen, "An algorithm for minimax solution of overdetermined systems of
 //! non-linear equations", J. Inst. Maths Applics 16 (1975) 321–328: the trust-region linear

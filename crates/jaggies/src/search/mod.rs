@@ -279,9 +279,9 @@ pub struct Optimize {
     pub symmetry: Symmetry,
     /// Exact evaluations, after the chains and on top of `evaluations`, for the minimax
     /// refinement of the best set: at most this many (it stops when it converges, typically
-    /// after 40 to 80), 0 for none. [`REFINEMENT`] is the front ends' default. A step costs an
-    /// evaluation and a linear program: about 0.01 s at n = 64, 0.2 s at 256 and 1 s at 1,000.
-    /// The half-plane measure only: the others spend nothing on it.
+    /// after 40 to 60 at n = 64 and 130 at 256), 0 for none. [`REFINEMENT`] is the front ends'
+    /// default. A step costs an evaluation and a linear program: about 0.01 s at n = 64, 0.2 s
+    /// at 256 and 1 s at 1,000. The half-plane measure only: the others spend nothing on it.
     pub refinement: usize,
 }
 
