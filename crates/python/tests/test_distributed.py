@@ -228,6 +228,8 @@ def test_a_bad_optimisation_is_refused_before_anything_is_submitted(client):
         jd.optimize(jaggies.sample("random", 8, seed=1), 10, symmetry="mirror", client=client)
     with pytest.raises(ValueError, match="rotations"):
         jd.optimize(jaggies.sample("random", 8, seed=1), 10, measure="star", symmetry="half-turn", client=client)
+    with pytest.raises(ValueError, match="refinement: must not be negative"):
+        jd.optimize(jaggies.sample("random", 8, seed=1), 10, refinement=-1, client=client)
     assert len(client.who_has()) == before
 
 
@@ -250,6 +252,15 @@ def test_an_atlas_build_on_the_cluster_writes_the_command_line_entries(client, c
     again = jd.atlas_build(str(ours), sizes, 1500, seed=1, client=client)
     assert [r["outcome"] for r in again] == ["skipped"] * 3
     assert [r["value"] for r in again] == [r["value"] for r in records]
+    # Without the refinement, the same as the command line's --refinement 0.
+    plain, plain_cli = tmp_path / "plain", tmp_path / "plain-cli"
+    jd.atlas_build(str(plain), [8], 1500, seed=1, refinement=0, client=client)
+    code, _, err = run_cli(
+        cli, "atlas", "build", "--dir", str(plain_cli), "--sizes", "8", "--budget", "1500", "--seed", "1", "--refinement", "0"
+    )
+    assert code == 0, err
+    assert (plain / "halfplane/n008.txt").read_text() == (plain_cli / "halfplane/n008.txt").read_text()
+    assert "--refinement 0" in (plain / "halfplane/n008.txt").read_text()
 
 
 def test_an_atlas_build_replaces_through_a_symlink_keeping_the_mode(client, tmp_path):
@@ -292,6 +303,8 @@ def test_a_bad_atlas_build_is_refused_before_anything_is_submitted(client, tmp_p
         jd.atlas_build(str(atlas), [0], 30, client=client)
     with pytest.raises(ValueError, match="evaluations"):
         jd.atlas_build(str(atlas), [7], 0, client=client)
+    with pytest.raises(ValueError, match="refinement: must not be negative"):
+        jd.atlas_build(str(atlas), [7], 30, refinement=-1, client=client)
     fifo = atlas / "halfplane" / "n009.txt"
     os.mkfifo(fifo)
     with pytest.raises(ValueError, match="not a regular file"):

@@ -33,7 +33,7 @@ from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import Result, _jaggies, _method
+from . import Result, _count, _jaggies, _method
 
 try:
     from dask.distributed import Client, LocalCluster, as_completed
@@ -184,6 +184,7 @@ def optimize(
     points = np.ascontiguousarray(start, dtype=np.float64)
     _jaggies.centres(points)  # checks the set, with the library's message
     measure = _method(measure)
+    refinement = _count("refinement", refinement)
     # Checks evaluations, the measure and the symmetry against the start's size.
     chains = _jaggies.optimize_chains(evaluations, seed, measure, symmetry, len(points))
     with _client(client) as c:
@@ -259,6 +260,7 @@ def atlas_build(
     ``previous``. Interrupting cancels the tasks.
     """
     measure = _method(measure)
+    refinement = _count("refinement", refinement)
     plans = []
     for n in sizes:
         path = os.path.join(directory, measure, f"n{int(n):03d}.txt")
