@@ -23,7 +23,9 @@
 //! - Lines ([`near_maximal_lines`]). For each centre, the other points are sorted by folded
 //!   direction with the exact comparator ([`cmp_folded_directions`]). A line's count on its left is
 //!   the points after the centre (lexicographically) with a later direction and the points before
-//!   it with an earlier one; the points of its own direction are on it. Each line through two
+//!   it with an earlier one; the points of its own direction are on it. Pencil keys at least two
+//!   units apart decide a comparison by themselves ([`cmp_pencil_keys`]); only closer ones go to
+//!   the exact comparator, so the order is the exact one. Each line through two
 //!   samples is listed once per pair, from the pair's lower index; coincident points are one centre
 //!   and count on every line through it. The single-point candidates are counted directly. Values
 //!   are floating point: they only choose the constraints. Pairs closer than [`CLOSE`] spacings are
@@ -51,7 +53,7 @@
 use crate::construct::area_left_of;
 use crate::discrepancy::{boundary_partners, Evaluator};
 use crate::error::Error;
-use crate::predicates::{cmp_folded_directions, cmp_lex, orient2d, Point, Sign};
+use crate::predicates::{cmp_folded_directions, cmp_lex, cmp_pencil_keys, orient2d, pencil_key, Point, Sign};
 use crate::progress::Progress;
 use microlp::{ComparisonOp, OptimizationDirection, Problem, Variable};
 use std::cmp::Ordering;
@@ -128,8 +130,12 @@ fn near_maximal_lines(points: &[Point], margin: f64) -> (f64, Vec<Line>) {
         }
     };
     // (the lexicographically smaller and larger of the centre and the other point, the other's
-    // index, whether it is after the centre)
-    let mut others: Vec<(Point, Point, usize, bool)> = Vec::with_capacity(n);
+    // index, whether it is after the centre, the direction's pencil key)
+    let mut others: Vec<(Point, Point, usize, bool, u32)> = Vec::with_capacity(n);
+    // The exact order of folded directions, decided by the keys when they are far enough apart.
+    let order = |a: &(Point, Point, usize, bool, u32), b: &(Point, Point, usize, bool, u32)| {
+        cmp_pencil_keys(a.4, b.4).unwrap_or_else(|| cmp_folded_directions(a.0, a.1, b.0, b.1))
+    };
     for (i, &centre) in points.iter().enumerate() {
         others.clear();
         let mut coincident = 0u32;
@@ -140,15 +146,15 @@ fn near_maximal_lines(points: &[Point], margin: f64) -> (f64, Vec<Line>) {
                     coincident += 1;
                     first_copy &= j >= i;
                 }
-                Ordering::Less => others.push((centre, p, j, true)),
-                Ordering::Greater => others.push((p, centre, j, false)),
+                Ordering::Less => others.push((centre, p, j, true, pencil_key(centre, p, Sign::Positive))),
+                Ordering::Greater => others.push((p, centre, j, false, pencil_key(centre, p, Sign::Negative))),
             }
         }
         // Coincident points: one centre, the first copy.
         if !first_copy {
             continue;
         }
-        others.sort_by(|a, b| cmp_folded_directions(a.0, a.1, b.0, b.1));
+        others.sort_by(order);
         let after_total = others.iter().filter(|o| o.3).count() as u32;
         // After the centre with a direction up to the group's, before it with an earlier one.
         let (mut after_up_to, mut before_earlier) = (0u32, 0u32);
@@ -156,7 +162,7 @@ fn near_maximal_lines(points: &[Point], margin: f64) -> (f64, Vec<Line>) {
         while start < others.len() {
             let (lo, hi) = (others[start].0, others[start].1);
             let mut end = start + 1;
-            while end < others.len() && cmp_folded_directions(lo, hi, others[end].0, others[end].1) == Ordering::Equal {
+            while end < others.len() && order(&others[start], &others[end]) == Ordering::Equal {
                 end += 1;
             }
             let group = &others[start..end];
@@ -165,7 +171,7 @@ fn near_maximal_lines(points: &[Point], margin: f64) -> (f64, Vec<Line>) {
             let left = after_total - after_up_to + before_earlier;
             let on = group.len() as u32 + coincident;
             let mut area = None;
-            for &(a, b, j, after) in group {
+            for &(a, b, j, after, _) in group {
                 if j < i || (b.x - a.x).hypot(b.y - a.y) < close {
                     continue;
                 }
