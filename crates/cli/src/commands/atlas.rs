@@ -37,22 +37,8 @@ pub struct PoolArgs {
     /// Independent optimisations per size.
     #[arg(long, default_value_t = 2)]
     pub runs: u64,
-    /// Exact evaluations of each optimisation.
-    #[arg(long, default_value_t = 100_000)]
-    pub budget: usize,
-    /// The measure.
-    #[arg(long, default_value = "halfplane", value_parser = crate::commands::discrepancy::measure_parser())]
-    pub measure: Measure,
-    /// The optimiser's rotation symmetry: auto (the strongest), none (the plain annealing),
-    /// half-turn, quarter-turn.
-    #[arg(long, default_value = "auto", value_parser = crate::commands::search::symmetry_parser())]
-    pub symmetry: jaggies::search::Symmetry,
-    /// At most this many more exact evaluations per optimisation for the minimax refinement of
-    /// its best set (the half-plane measure); 0 for none.
-    #[arg(long, default_value_t = jaggies::search::REFINEMENT)]
-    pub refinement: usize,
     #[command(flatten)]
-    pub seed: crate::args::SeedArg,
+    pub search: SearchArgs,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -104,15 +90,11 @@ pub struct Args {
     pub command: Command,
 }
 
+/// How `atlas build` and `atlas pool` search: one optimisation's settings, as an entry records
+/// them ([`Budget`]).
 #[derive(clap::Args, Debug)]
-pub struct BuildArgs {
-    /// The atlas directory (entries are `<measure>/nNNN.txt`).
-    #[arg(long, default_value = "atlas")]
-    pub dir: PathBuf,
-    /// Sizes to build: a list of n and ranges `a..b` (inclusive); `all` is the atlas's 70 sizes.
-    #[arg(long, default_value = "all", value_parser = parse_sizes)]
-    pub sizes: Sizes,
-    /// Exact evaluations of the optimiser per size.
+pub struct SearchArgs {
+    /// Exact evaluations of each optimisation (per size, and per run of a pool).
     #[arg(long, default_value_t = 100_000)]
     pub budget: usize,
     /// The measure.
@@ -128,6 +110,31 @@ pub struct BuildArgs {
     pub refinement: usize,
     #[command(flatten)]
     pub seed: crate::args::SeedArg,
+}
+
+impl SearchArgs {
+    /// The settings as the library's [`Budget`].
+    fn budget(&self) -> Budget {
+        Budget {
+            evaluations: self.budget,
+            seed: self.seed.seed,
+            measure: self.measure,
+            symmetry: self.symmetry,
+            refinement: self.refinement,
+        }
+    }
+}
+
+#[derive(clap::Args, Debug)]
+pub struct BuildArgs {
+    /// The atlas directory (entries are `<measure>/nNNN.txt`).
+    #[arg(long, default_value = "atlas")]
+    pub dir: PathBuf,
+    /// Sizes to build: a list of n and ranges `a..b` (inclusive); `all` is the atlas's 70 sizes.
+    #[arg(long, default_value = "all", value_parser = parse_sizes)]
+    pub sizes: Sizes,
+    #[command(flatten)]
+    pub search: SearchArgs,
 }
 
 #[derive(clap::Args, Debug)]
@@ -193,17 +200,11 @@ pub fn run(args: &Args) -> Result<()> {
 }
 
 fn build(args: &BuildArgs) -> Result<()> {
-    let budget = Budget {
-        evaluations: args.budget,
-        seed: args.seed.seed,
-        measure: args.measure,
-        symmetry: args.symmetry,
-        refinement: args.refinement,
-    };
-    if args.budget == 0 {
+    let budget = args.search.budget();
+    if budget.evaluations == 0 {
         return Err(input("--budget: at least one evaluation"));
     }
-    let directory = args.dir.join(args.measure.name());
+    let directory = args.dir.join(budget.measure.name());
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
     let units = args.sizes.0.len() as u64 * budget.most_evaluations() as u64;
     let bar = progress::bar(units, "building the atlas");
@@ -211,7 +212,7 @@ fn build(args: &BuildArgs) -> Result<()> {
     for &n in &args.sizes.0 {
         jaggies::sampling::check_points(n)?;
         bar.set_message(format!("building the atlas: n = {n}"));
-        let path = args.dir.join(file_name(args.measure, n));
+        let path = args.dir.join(file_name(budget.measure, n));
         let line = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
             Built::Better { entry, previous } => {
                 OutputFile::prepare(&path)?.write(entry.to_text().as_bytes())?;
@@ -347,27 +348,21 @@ fn export(args: &ExportArgs) -> Result<()> {
 }
 
 fn pool(args: &PoolArgs) -> Result<()> {
-    let budget = Budget {
-        evaluations: args.budget,
-        seed: args.seed.seed,
-        measure: args.measure,
-        symmetry: args.symmetry,
-        refinement: args.refinement,
-    };
-    let directory = args.dir.join("pools").join(args.measure.name());
+    let budget = args.search.budget();
+    let directory = args.dir.join("pools").join(budget.measure.name());
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
     let units = args.sizes.0.len() as u64 * args.runs * budget.most_evaluations() as u64;
     let bar = progress::bar(units.max(1), "building the pools");
     let mut lines = String::new();
     for &n in &args.sizes.0 {
         bar.set_message(format!("building the pools: n = {n}"));
-        let best = studies_atlas::read(&args.dir, args.measure, n)
+        let best = studies_atlas::read(&args.dir, budget.measure, n)
             .ok_or_else(|| {
-                input(format!("{}: no entry to pool around", args.dir.join(file_name(args.measure, n)).display()))
+                input(format!("{}: no entry to pool around", args.dir.join(file_name(budget.measure, n)).display()))
             })?
-            .map_err(|e| input(format!("{}: {e}", file_name(args.measure, n))))?;
+            .map_err(|e| input(format!("{}: {e}", file_name(budget.measure, n))))?;
         let pool = studies_atlas::build_pool(&best, args.runs, &budget, &bar)?;
-        let path = args.dir.join(studies_atlas::pool_file_name(args.measure, n));
+        let path = args.dir.join(studies_atlas::pool_file_name(budget.measure, n));
         let mut text = serde_json::to_string_pretty(&pool).map_err(|e| crate::error::internal(e.to_string()))?;
         text.push('\n');
         OutputFile::prepare(&path)?.write(text.as_bytes())?;
