@@ -1,11 +1,11 @@
-//! Every path on arbitrary sample sets: brute, angular, arrangement and the Evaluator must return
-//! the same result bit for bit (the correctly rounded exact value and the same witness), and the
-//! witness must hold what it says; the star discrepancy's sweep must equal its brute force, and
+//! Every path on arbitrary sample sets: brute, angular, arrangement, the topological sweep and the
+//! Evaluator must return the same result bit for bit (the correctly rounded exact value and the
+//! same witness), and the witness must hold what it says; the star discrepancy's sweep must equal its brute force, and
 //! the smooth measures must be finite. Coordinates are decoded so that the hard cases are common:
 //! subnormals and tiny values, lattice points, 0, ½ and 1, and points a few ulps from another.
 #![no_main]
 
-use jaggies::discrepancy::{angular, arrangement, brute, Options};
+use jaggies::discrepancy::{angular, arrangement, brute, sweep, Options};
 use jaggies::measures::{measure, star, Measure};
 use jaggies::progress::Quiet;
 use jaggies::{Evaluator, SampleSet};
@@ -20,6 +20,7 @@ fuzz_target!(|data: &[u8]| {
     let reference = brute::discrepancy(&set);
     assert_eq!(angular::discrepancy(&set), reference, "angular");
     assert_eq!(arrangement::discrepancy(&set, 1 << 30).unwrap(), reference, "arrangement");
+    assert_eq!(sweep::discrepancy_with_progress(&set, &Quiet).unwrap(), reference, "sweep");
     assert_eq!(Evaluator::new().evaluate(&set), reference, "evaluator");
     assert_eq!(reference.witness.count_in(set.points()), reference.witness.count, "the witness's count");
     assert_eq!(reference.exact().to_f64().to_bits(), reference.value.to_bits(), "the value is the exact value rounded");

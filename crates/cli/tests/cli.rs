@@ -26,7 +26,7 @@ const GRID_2: &str = "0.25 0.25\n0.25 0.75\n0.75 0.25\n0.75 0.75\n";
 
 #[test]
 fn plain_output_is_the_shortest_text_of_the_correctly_rounded_value() {
-    for algorithm in ["brute", "angular", "arrangement"] {
+    for algorithm in ["brute", "angular", "arrangement", "sweep"] {
         let o = jaggies(&["discrepancy", "--algorithm", algorithm], GRID_2);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         assert_eq!(stdout(&o), "0.25\n");
@@ -146,17 +146,19 @@ fn arrangement_draws_an_svg_and_refuses_over_the_memory_limit() {
     let o = jaggies(&["arrangement", "--memory-limit", "1K"], GRID_2);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("angular"), "{}", stderr(&o));
+    // The discrepancy does not need the DCEL: past the limit, the arrangement's levels come from
+    // the topological sweep, in O(n) memory, with the same result.
     let o = jaggies(&["discrepancy", "--algorithm", "arrangement", "--memory-limit", "1K"], GRID_2);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("angular"), "{}", stderr(&o));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "0.25\n");
     let o = jaggies(&["arrangement", "--memory-limit", "lots"], GRID_2);
     assert_eq!(o.status.code(), Some(2));
 }
 
 #[test]
-fn the_three_algorithms_agree_on_the_command_line() {
+fn the_four_algorithms_agree_on_the_command_line() {
     let example = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/hammersley-16.txt");
-    for algorithm in ["brute", "angular", "arrangement"] {
+    for algorithm in ["brute", "angular", "arrangement", "sweep"] {
         let o = jaggies(&["discrepancy", "--algorithm", algorithm, example], "");
         assert_eq!(stdout(&o), "0.185546875\n", "{algorithm}");
     }

@@ -216,6 +216,20 @@ fn refuses_arrangements_over_the_memory_limit() {
 }
 
 #[test]
+fn past_the_memory_limit_the_arrangement_algorithm_is_the_topological_sweep_with_the_same_result() {
+    use jaggies::discrepancy::{discrepancy_with, Algorithm, Options};
+    let grid: Vec<Point> =
+        (0..144).map(|i| Point::new(((i % 12) as f64 + 0.5) / 12.0, ((i / 12) as f64 + 0.5) / 12.0)).collect();
+    let random = jaggies::sampling::generate(jaggies::sampling::Kind::Random, 300, 5).unwrap();
+    for (name, s) in [("12 × 12 grid", set(&grid)), ("300 random", random)] {
+        let reference = jaggies::discrepancy::brute::discrepancy(&s);
+        let limited = Options { algorithm: Algorithm::Arrangement, memory_limit: 1000, ..Options::default() };
+        assert!(jaggies::discrepancy::arrangement::discrepancy(&s, 1000).is_err(), "{name}: over the limit");
+        assert_eq!(discrepancy_with(&s, &limited, &jaggies::Quiet).unwrap(), reference, "{name}");
+    }
+}
+
+#[test]
 fn the_traced_construction_is_the_arrangement_and_each_walk_meets_the_lines_it_crosses() {
     let mut rng = Rng::new(0xa11a_0007);
     for case in 0..200 {

@@ -1,4 +1,4 @@
-//! Property tests with fixed seeds. Every path (brute, angular, arrangement, the Evaluator) returns
+//! Property tests with fixed seeds. Every path (brute, angular, arrangement, sweep, the Evaluator) returns
 //! the same result bit for bit (the correctly rounded exact value and the same canonical witness)
 //! on more than 10,000 generated degenerate sets per run: rational lattices with denominators 2 to
 //! 12, duplicates, points on the pixel's edges and corners, columns at x = 1/2, tiny coordinates
@@ -18,7 +18,7 @@ use std::cmp::Ordering;
 fn every_path(points: &[Point], evaluator: &mut Evaluator) -> Vec<(&'static str, Discrepancy)> {
     let s = set(points);
     let mut results = vec![("brute", brute::discrepancy(&s))];
-    for algorithm in [Algorithm::Angular, Algorithm::Arrangement] {
+    for algorithm in [Algorithm::Angular, Algorithm::Arrangement, Algorithm::Sweep] {
         results.push((algorithm.name(), by(&s, algorithm)));
     }
     results.push(("evaluator", evaluator.evaluate(&s)));
@@ -180,7 +180,7 @@ fn near_ties_of_the_pencil_keys_agree_with_brute_bit_for_bit() {
 /// weights when there are no duplicates: past 2,048 distinct points, collinear groups straddle the
 /// chunks' ends. Grids (groups of up to 48 points), a duplicated grid (weights two) and random
 /// points with some on the pixel's edges, each against the arrangement, an independent exact method,
-/// and the Evaluator (the sequential sweep).
+/// the Evaluator (the sequential sweep) and the topological sweep (bundles of 48 concurrent lines).
 #[test]
 fn angular_agrees_with_the_arrangement_past_one_chunk_of_the_order() {
     let grid = |k: usize| -> Vec<Point> {
@@ -204,6 +204,7 @@ fn angular_agrees_with_the_arrangement_past_one_chunk_of_the_order() {
         let s = set(&points);
         let reference = by(&s, Algorithm::Arrangement);
         assert_eq!(by(&s, Algorithm::Angular), reference, "{name}: angular");
+        assert_eq!(by(&s, Algorithm::Sweep), reference, "{name}: sweep");
         assert_eq!(evaluator.evaluate(&s), reference, "{name}: evaluator");
     }
 }

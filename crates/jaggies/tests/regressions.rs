@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use jaggies::discrepancy::{angular, arrangement, brute, Discrepancy};
+use jaggies::discrepancy::{angular, arrangement, brute, sweep, Discrepancy};
 use jaggies::sampling::{generate, Kind};
 use jaggies::{Evaluator, Point};
 
@@ -12,12 +12,14 @@ fn points(xy: &[(f64, f64)]) -> Vec<Point> {
     xy.iter().map(|&(x, y)| Point::new(x, y)).collect()
 }
 
-/// Every path on a small set: brute, angular, arrangement, the Evaluator; all must agree bit for bit.
+/// Every path on a small set: brute, angular, arrangement, the topological sweep, the Evaluator; all
+/// must agree bit for bit.
 fn every_path(p: &[Point]) -> Discrepancy {
     let s = set(p);
     let reference = brute::discrepancy(&s);
     assert_eq!(angular::discrepancy(&s), reference, "angular");
     assert_eq!(arrangement::discrepancy(&s, 1 << 30).unwrap(), reference, "arrangement");
+    assert_eq!(sweep::discrepancy_with_progress(&s, &jaggies::Quiet).unwrap(), reference, "sweep");
     assert_eq!(Evaluator::new().evaluate(&s), reference, "evaluator");
     assert_matches_oracle(&exact_witness(p), &reference, "rational oracle");
     reference
@@ -93,11 +95,12 @@ fn an_interior_point_1e_310_above_the_bottom_edge() {
 }
 
 #[test]
-fn angular_arrangement_and_the_evaluator_agree_on_1000_random_points() {
+fn angular_arrangement_sweep_and_the_evaluator_agree_on_1000_random_points() {
     // They differed in the 15th digit.
     let s = generate(Kind::Random, 1000, 7).unwrap();
     let a = angular::discrepancy(&s);
     assert_eq!(arrangement::discrepancy(&s, 1 << 30).unwrap(), a);
+    assert_eq!(sweep::discrepancy_with_progress(&s, &jaggies::Quiet).unwrap(), a);
     assert_eq!(Evaluator::new().evaluate(&s), a);
     assert_witness_attains(&s, &a, "1000 random points");
 }

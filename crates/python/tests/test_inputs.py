@@ -53,7 +53,7 @@ def test_messages_say_what_the_command_line_says(cli, line, problem):
 @pytest.mark.parametrize(
     "call, error, message",
     [
-        (lambda: jaggies.halfplane(GRID, algorithm="fast"), ValueError, "algorithm: unknown algorithm 'fast' (expected one of: brute, angular, arrangement)"),
+        (lambda: jaggies.halfplane(GRID, algorithm="fast"), ValueError, "algorithm: unknown algorithm 'fast' (expected one of: brute, angular, arrangement, sweep)"),
         (lambda: jaggies.discrepancy(GRID, method="spectral"), ValueError, "method: unknown measure 'spectral' (expected one of: halfplane, random-edge, star"),
         (lambda: jaggies.discrepancy(GRID, method=3), TypeError, "method: expected a measure's name"),
         (lambda: jaggies.search("grid", 4, 5, measure="l3"), ValueError, "method: unknown measure 'l3'"),
@@ -72,7 +72,6 @@ def test_messages_say_what_the_command_line_says(cli, line, problem):
         (lambda: jaggies.optimize(4, evaluations=10), ValueError, "give a start"),
         (lambda: jaggies.optimize(5, start=GRID, evaluations=10), ValueError, "n: the start has 4 points, not 5"),
         (lambda: jaggies.optimize(start=[[2.0, 0.5]], evaluations=10), ValueError, "start: point 1: x = 2 is outside"),
-        (lambda: jaggies.halfplane(jaggies.sample("random", 3000, seed=1), algorithm="arrangement", memory_limit=1000), ValueError, "memory"),
         (lambda: jaggies.halfplane(GRID, progress="yes"), TypeError, "progress: expected True, False or a callable"),
         (lambda: jaggies.strata(0), ValueError, "n"),
     ],

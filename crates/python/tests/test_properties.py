@@ -28,7 +28,7 @@ PROFILE = settings(max_examples=60, deadline=None, suppress_health_check=[Health
 
 @seed(20261216)
 @PROFILE
-@given(points=point_sets, algorithm=st.sampled_from(["brute", "angular", "arrangement"]))
+@given(points=point_sets, algorithm=st.sampled_from(["brute", "angular", "arrangement", "sweep"]))
 def test_python_equals_the_command_line(cli, tmp_path_factory, points, algorithm):
     path = tmp_path_factory.mktemp("p") / "set.txt"
     path.write_text(points_text(points))
@@ -51,6 +51,16 @@ def test_every_path_gives_the_same_result(points):
         r = without_time(r)
         r["algorithm"] = first["algorithm"]
         assert r == first
+
+
+def test_the_arrangement_past_its_memory_limit_sweeps_with_the_same_result():
+    # 3,000 lines need about 300 MB of DCEL; with 1 KB allowed, the levels come from the sweep.
+    sample = jaggies.sample("random", 3000, seed=1)
+    limited = without_time(jaggies.halfplane(sample, algorithm="arrangement", memory_limit=1000).to_dict())
+    angular = without_time(jaggies.halfplane(sample).to_dict())
+    assert limited["algorithm"] == "arrangement"
+    limited["algorithm"] = angular["algorithm"]
+    assert limited == angular
 
 
 @seed(20261216)

@@ -104,12 +104,13 @@ def ctrl_c_raises_keyboard_interrupt():
         lambda: jaggies.halfplane(jaggies.sample("random", 40000, seed=1), workers=1),
         lambda: jaggies.halfplane(jaggies.sample("random", 40000, seed=1), workers=2),
         lambda: jaggies.halfplane(jaggies.sample("random", 4000, seed=1), algorithm="arrangement"),
+        lambda: jaggies.halfplane(jaggies.sample("random", 20000, seed=1), algorithm="sweep"),
         lambda: jaggies.halfplane(jaggies.sample("random", 3000, seed=1), algorithm="brute"),
         lambda: jaggies.search("jittered", 256, 10**5, workers=1),
         lambda: jaggies.optimize(256, kind="random", evaluations=10**5),
         lambda: jaggies.Evaluator()(jaggies.sample("random", 40000, seed=1)),
     ],
-    ids=["angular", "angular-2-workers", "arrangement", "brute", "search", "optimize", "evaluator"],
+    ids=["angular", "angular-2-workers", "arrangement", "sweep", "brute", "search", "optimize", "evaluator"],
 )
 def test_ctrl_c_stops_a_long_call(call, ctrl_c_raises_keyboard_interrupt):
     # Each call would take from ten seconds to minutes; Ctrl-C stops it within a fraction of one.

@@ -117,8 +117,10 @@ pub fn run(args: &Args) -> Result<()> {
     }
     let start = Instant::now();
     let options = Options { algorithm, memory_limit: args.memory_limit, threads: None };
-    // Long runs show a bar: the arrangement always (it is O(n²) memory), the rest from 20,000 points.
-    let long = (args.measure == Measure::HalfPlane && algorithm == Algorithm::Arrangement) || n >= PROGRESS_FROM;
+    // Long runs show a bar: the arrangement and the sweep always (O(n²) memory, or one thread), the
+    // rest from 20,000 points.
+    let long = (args.measure == Measure::HalfPlane && matches!(algorithm, Algorithm::Arrangement | Algorithm::Sweep))
+        || n >= PROGRESS_FROM;
     let result = if long {
         let what = if args.measure == Measure::HalfPlane { algorithm.name() } else { args.measure.name() };
         let bar = progress::bar(args.measure.progress_units(&set), &format!("{what} on {n} points"));

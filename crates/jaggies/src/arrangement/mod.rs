@@ -42,6 +42,7 @@
 
 pub mod dcel;
 pub mod levels;
+pub(crate) mod sweep;
 
 pub use dcel::{Dcel, EdgeId, FaceId, HalfEdgeId, HalfEdgeRef, Invalid, VertexId};
 
@@ -176,8 +177,8 @@ impl std::fmt::Display for TooLarge {
         };
         write!(
             f,
-            "the arrangement of {} lines needs about {}, over {limit}; use the angular algorithm \
-             (O(n) memory, the same exact result) or raise the limit",
+            "the arrangement of {} lines needs about {}, over {limit}; use the sweep or angular \
+             algorithm (O(n) memory, the same exact result) or raise the limit",
             self.lines,
             format_bytes(self.estimated_bytes as u64),
         )

@@ -11,7 +11,7 @@ use super::{boundary_partners, distinct, fractions, Best, Discrepancy, Through};
 use crate::arrangement::{levels::levels, Arrangement, TooLarge, VertexKind};
 use crate::error::Error;
 use crate::progress::{Progress, Quiet};
-use crate::sample_set::SampleSet;
+use crate::sample_set::{Distinct, SampleSet};
 
 /// The default limit on the arrangement's memory: 4 GiB.
 pub const DEFAULT_MEMORY_LIMIT: usize = 4 << 30;
@@ -51,8 +51,22 @@ pub fn discrepancy_with_progress(
         }
     }
 
-    // Vertical lines: points sharing an x, consecutive in the sorted order. Directed upwards, the
-    // left side holds the points with smaller x.
+    offer_vertical_lines(&d, &mut best);
+
+    // Single-point candidates, counted directly (O(n) each).
+    for &p in &d.points {
+        for &b in boundary_partners(p).as_slice() {
+            let (left, on) = super::brute::count(&d, p, b);
+            best.offer(p, b, [Through::Sample, Through::Boundary], left, on);
+        }
+    }
+    Ok(best.finish(&d))
+}
+
+/// Offers the vertical lines through samples that share an `x` (parallel dual lines, which never
+/// cross): consecutive groups in the sorted order. Directed upwards, the left side holds the points
+/// with smaller `x`.
+pub(super) fn offer_vertical_lines(d: &Distinct, best: &mut Best) {
     let mut before = 0u32;
     let mut start = 0;
     while start < d.len() {
@@ -67,13 +81,4 @@ pub fn discrepancy_with_progress(
         before += on;
         start = end;
     }
-
-    // Single-point candidates, counted directly (O(n) each).
-    for &p in &d.points {
-        for &b in boundary_partners(p).as_slice() {
-            let (left, on) = super::brute::count(&d, p, b);
-            best.offer(p, b, [Through::Sample, Through::Boundary], left, on);
-        }
-    }
-    Ok(best.finish(&d))
 }

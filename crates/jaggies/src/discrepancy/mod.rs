@@ -27,6 +27,8 @@
 //! - [`brute`]: count every candidate line directly, `O(n³)`. The oracle, kept forever.
 //! - [`angular`]: for each point, sort the others by direction exactly and rotate, `O(n² log n)`.
 //! - [`arrangement`]: the levels of the vertices of the dual line arrangement, `O(n²)` time and memory.
+//! - [`sweep`]: the same levels from a topological sweep of the arrangement (Edelsbrunner and
+//!   Guibas), `O(n²)` time and `O(n)` memory; the arrangement's path past its memory limit.
 //!
 //! All of them, and the [`Evaluator`], return the same [`Discrepancy`], bit for bit.
 //!
@@ -39,6 +41,7 @@ pub mod arrangement;
 pub mod brute;
 pub mod partial;
 pub(crate) mod small;
+pub mod sweep;
 
 use crate::construct::area_left_of;
 use crate::error::Error;
@@ -55,8 +58,11 @@ crate::named_enum! {
         Brute = "brute",
         /// `O(n² log n)` time, `O(n)` memory: rotating a line about every point. The default.
         Angular = "angular",
-        /// `O(n²)` time and memory: levels in the dual arrangement.
+        /// `O(n²)` time and memory: levels in the dual arrangement (past the memory limit, the
+        /// topological sweep's, which are the same).
         Arrangement = "arrangement",
+        /// `O(n²)` time, `O(n)` memory: a topological sweep of the dual arrangement.
+        Sweep = "sweep",
     }
 }
 
@@ -216,7 +222,12 @@ pub fn discrepancy_with(set: &SampleSet, options: &Options, progress: &dyn Progr
     crate::parallel::with_threads(options.threads, || match options.algorithm {
         Algorithm::Brute => Ok(brute::discrepancy_with_progress(set, progress)?),
         Algorithm::Angular => Ok(angular::discrepancy_with_progress(set, progress)?),
-        Algorithm::Arrangement => arrangement::discrepancy_with_progress(set, options.memory_limit, progress),
+        Algorithm::Arrangement => match arrangement::discrepancy_with_progress(set, options.memory_limit, progress) {
+            // The same levels without the DCEL: O(n) memory.
+            Err(Error::TooLarge(_)) => sweep::discrepancy_with_progress(set, progress),
+            result => result,
+        },
+        Algorithm::Sweep => sweep::discrepancy_with_progress(set, progress),
     })?
 }
 

@@ -412,6 +412,34 @@ pub fn dual_line_above_vertex(r: Point, p: Point, q: Point) -> Sign {
     orient2d(left, right, r).reversed()
 }
 
+/// Along the dual line `l*`, the order from left to right of its crossings with `a*` and `b*`:
+/// the order of the slopes of the primal lines `l–a` and `l–b` (the crossing `l* ∩ a*` lies at
+/// `x = slope(l, a)`). `a` and `b` need not be samples: any exact point with `a.x ≠ l.x` names the
+/// point of `l*` that is the dual of the line `l–a`. Requires `a.x ≠ l.x` and `b.x ≠ l.x`.
+#[inline(always)]
+pub fn cmp_dual_crossings_along(l: Point, a: Point, b: Point) -> Ordering {
+    debug_assert!(a.x != l.x && b.x != l.x, "a parallel dual line has no crossing");
+    // slope(l, a) − slope(l, b) = −orient2d(l, a, b) / ((a.x − l.x)(b.x − l.x)).
+    let towards_a = Sign::from_ordering(cmp_f64(a.x, l.x));
+    let towards_b = Sign::from_ordering(cmp_f64(b.x, l.x));
+    orient2d_inlined_filter(l, a, b).reversed().times(towards_a).times(towards_b).as_ordering()
+}
+
+/// [`orient2d`] with its first, floating-point stage inlined into the caller, for the topological
+/// sweep's inner loops: the same filter, then the whole predicate when it cannot decide.
+#[inline(always)]
+fn orient2d_inlined_filter(a: Point, b: Point, c: Point) -> Sign {
+    let det_left = (a.x - c.x) * (b.y - c.y);
+    let det_right = (a.y - c.y) * (b.x - c.x);
+    let det = det_left - det_right;
+    let bound = CCW_ERRBOUND_A * (det_left.abs() + det_right.abs()) + UNDERFLOW_GUARD;
+    if det.abs() > bound {
+        Sign::of_filtered(det)
+    } else {
+        orient2d(a, b, c)
+    }
+}
+
 /// The exact sign of `a·x + b·y − c`.
 #[inline]
 pub fn affine_sign(a: f64, b: f64, c: f64, x: f64, y: f64) -> Sign {

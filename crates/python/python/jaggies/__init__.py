@@ -99,7 +99,7 @@ def algorithms() -> list[str]:
     """The exact algorithms of :func:`halfplane`; all give the same result, bit for bit.
 
     >>> jaggies.algorithms()
-    ['brute', 'angular', 'arrangement']
+    ['brute', 'angular', 'arrangement', 'sweep']
     """
     return _jaggies.algorithms()
 
@@ -185,13 +185,16 @@ def halfplane(
     ----------
     sample : array_like, shape (n, 2)
         The points, every coordinate in ``[0, 1]``; duplicates count with multiplicity.
-    algorithm : {"angular", "arrangement", "brute"}
-        ``angular`` (O(n² log n) time, O(n) memory), ``arrangement`` (O(n²) time and memory)
-        or ``brute`` (O(n³), the oracle). All give the same result, bit for bit.
+    algorithm : {"angular", "arrangement", "sweep", "brute"}
+        ``angular`` (O(n² log n) time, O(n) memory, on all workers), ``arrangement`` (O(n²) time
+        and memory; past ``memory_limit`` its levels come from the sweep), ``sweep`` (a
+        topological sweep of the same arrangement: O(n²) time, O(n) memory, one thread) or
+        ``brute`` (O(n³), the oracle). All give the same result, bit for bit.
     workers : int, optional
         Threads: -1 (the default) for all cores. The result never depends on it.
     memory_limit : int, optional
-        Bytes the arrangement may use (default 4 GiB; it also refuses more than is free).
+        Bytes the arrangement's DCEL may use (default 4 GiB, and no more than is free); past it,
+        ``arrangement`` sweeps instead.
     progress : bool or callable, optional
         ``True`` shows a progress bar (tqdm if installed); a callable receives units done.
 
@@ -206,7 +209,7 @@ def halfplane(
     ------
     ValueError
         A sample that is not an ``(n, 2)`` array of finite numbers in ``[0, 1]``, or empty; an
-        unknown algorithm; a set too large for the arrangement's memory.
+        unknown algorithm.
 
     Examples
     --------
