@@ -322,3 +322,67 @@ fn every_half_plane_entry_is_below_every_generators_mean_and_at_or_below_the_gri
     assert_eq!(report.rows.len(), SIZES.len());
     assert!(report.failures().is_empty(), "not below every mean, or above the grid, at n = {:?}", report.failures());
 }
+
+/// The prefix lines of a progressive sequence's header: (k, D, atlas value).
+fn prefix_claims(text: &str) -> Vec<(usize, String, String)> {
+    text.lines()
+        .filter_map(|l| l.strip_prefix("# prefix "))
+        .filter(|l| !l.starts_with('k'))
+        .map(|l| {
+            let (k, rest) = l.split_once(": ").unwrap();
+            let (value, rest) = rest.split_once(" (").unwrap();
+            let (atlas, _) = rest.split_once(", ").unwrap();
+            (k.parse().unwrap(), value.to_string(), atlas.to_string())
+        })
+        .collect()
+}
+
+/// Every prefix's claimed value against the brute force (or the angular sweep past 24 points) on
+/// the first k points, and every atlas value against `jaggies best`.
+fn assert_prefixes_recount(text: &str, context: &str) {
+    let points: Vec<&str> = text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()).collect();
+    let claims = prefix_claims(text);
+    assert_eq!(claims.len(), points.len(), "{context}: one claim per prefix");
+    for (k, value, atlas) in claims {
+        let prefix = points[..k].join("\n") + "\n";
+        let algorithm = if k <= 24 { "brute" } else { "angular" };
+        let o = jaggies(&["discrepancy", "--algorithm", algorithm], &prefix);
+        assert_eq!(String::from_utf8(o.stdout).unwrap().trim(), value, "{context}: prefix {k}");
+        let best = jaggies(&["best", "-n", &k.to_string()], "");
+        assert_eq!(header(&String::from_utf8(best.stdout).unwrap(), "value"), atlas, "{context}: atlas at {k}");
+    }
+}
+
+#[test]
+fn a_progressive_sequence_reports_every_prefix_exactly_against_the_atlas_and_reproduces() {
+    let dir = temporary_atlas("progressive");
+    let (out, report) = (dir.join("sequence.txt"), dir.join("report"));
+    std::fs::create_dir_all(&report).unwrap();
+    let args = ["atlas", "progressive", "-n", "14", "--moves", "400", "--seed", "3"];
+    let mut with_files = args.to_vec();
+    with_files.extend(["--out", out.to_str().unwrap(), "--report", report.to_str().unwrap()]);
+    let o = jaggies(&with_files, "");
+    let (stdout, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(stdout.contains("14 points; worst prefix"), "{stdout}");
+    let written = std::fs::read_to_string(&out).unwrap();
+    assert_prefixes_recount(&written, "-n 14");
+    // The same seed, the same sequence: to standard output this time.
+    assert_eq!(text(&jaggies(&args, "")).0, written);
+    let md = std::fs::read_to_string(report.join("progressive.md")).unwrap();
+    assert!(md.contains("| progressive (this) |") && md.contains("| 14 |"), "{md}");
+    assert!(std::fs::read(report.join("progressive.png")).unwrap().starts_with(b"\x89PNG"));
+    // Past the atlas's sizes: a clear error, and no file.
+    let missing = dir.join("never.txt");
+    let o = jaggies(&["atlas", "progressive", "-n", "65", "--out", missing.to_str().unwrap()], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).1.contains("-n: ") && text(&o).1.contains("65"), "{}", text(&o).1);
+    assert!(!missing.exists());
+}
+
+#[test]
+fn the_documented_progressive_sequence_is_what_its_header_claims() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/progressive.txt");
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert_prefixes_recount(&text, "docs/progressive.txt");
+}

@@ -16,4 +16,5 @@ pub mod demo;
 pub mod figures;
 pub mod patterns;
 pub mod predict;
+pub mod progressive;
 pub mod scaling;

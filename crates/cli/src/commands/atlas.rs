@@ -24,6 +24,32 @@ pub enum Command {
     /// Pools for per-pixel use: for each size, distinct sets within 5% of the entry (its 8
     /// symmetries and those of independent optimisations), in pools/MEASURE/nNNN.json.
     Pool(PoolArgs),
+    /// A progressive sequence: one ordering of N points whose every prefix has a low half-plane
+    /// discrepancy, each prefix reported against the atlas at its size.
+    Progressive(ProgressiveArgs),
+}
+
+#[derive(clap::Args, Debug)]
+pub struct ProgressiveArgs {
+    /// Points in the sequence (the atlas has references for 1 to 64).
+    #[arg(short = 'n', default_value_t = 64)]
+    pub n: usize,
+    /// Uniform candidates tried for each new point.
+    #[arg(long, default_value_t = jaggies::search::progressive::Progressive::default().candidates)]
+    pub candidates: usize,
+    /// Single-point moves of the climb after the growth.
+    #[arg(long, default_value_t = jaggies::search::progressive::Progressive::default().moves)]
+    pub moves: usize,
+    #[command(flatten)]
+    pub seed: crate::args::SeedArg,
+    /// Write the sequence (a sample-set file whose header lists every prefix's value) here,
+    /// atomically, instead of standard output; the summary goes to standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Also write progressive.md and progressive.png (every prefix against the atlas and the
+    /// baselines) into this directory.
+    #[arg(long, value_name = "DIR")]
+    pub report: Option<PathBuf>,
 }
 
 #[derive(clap::Args, Debug)]
@@ -196,6 +222,54 @@ pub fn run(args: &Args) -> Result<()> {
         Command::Report(a) => report(a),
         Command::Export(a) => export(a),
         Command::Pool(a) => pool(a),
+        Command::Progressive(a) => progressive(a),
+    }
+}
+
+fn progressive(args: &ProgressiveArgs) -> Result<()> {
+    use jaggies_studies::figures::painter::Format;
+    use jaggies_studies::progressive as studies_progressive;
+    let settings = jaggies::search::progressive::Progressive {
+        candidates: args.candidates,
+        moves: args.moves,
+        seed: args.seed.seed,
+    };
+    // Checked before any work: the references exist, the files can be written.
+    studies_progressive::references(args.n)?;
+    let out = args.out.as_ref().map(|p| OutputFile::prepare(p)).transpose()?;
+    let report_files = match &args.report {
+        Some(dir) => Some((
+            OutputFile::prepare(&dir.join("progressive.md"))?,
+            OutputFile::prepare(&dir.join("progressive.png"))?,
+        )),
+        None => None,
+    };
+    let bar = progress::bar((args.n + args.moves) as u64, &format!("a progressive sequence of {} points", args.n));
+    let report = studies_progressive::build(args.n, &settings, &bar)?;
+    bar.finish_and_clear();
+    let mut command =
+        format!("jaggies atlas progressive -n {} --candidates {} --moves {}", args.n, args.candidates, args.moves);
+    if args.seed.seed != 0 {
+        command.push_str(&format!(" --seed {}", args.seed.seed as i64));
+    }
+    if let Some((md, png)) = report_files {
+        let dir = args.report.as_ref().expect("files only with a directory");
+        md.write(report.markdown(&format!("{command} --report {}", dir.display()), "progressive").as_bytes())?;
+        png.write(&report.plot(Format::Png))?;
+    }
+    let text = report.text(&command);
+    match out {
+        Some(file) => {
+            file.write(text.as_bytes())?;
+            let (worst, at, mean) =
+                studies_progressive::worst_and_mean(&report.sequence.prefix_values, &report.references);
+            print(&format!(
+                "{}: {} points; worst prefix {worst:.4} times the atlas (k = {at}), mean {mean:.4}\n",
+                args.out.as_ref().expect("a file only with a path").display(),
+                args.n
+            ))
+        }
+        None => print(&text),
     }
 }
 

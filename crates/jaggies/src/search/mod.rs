@@ -60,6 +60,7 @@
 //! *Complexity.* `O(E · n² log n)` for `E` evaluations: a search is the discrepancy's inner loop.
 
 mod minimax;
+pub mod progressive;
 
 use crate::discrepancy::{Discrepancy, Evaluator};
 use crate::error::Error;
