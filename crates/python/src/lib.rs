@@ -774,6 +774,22 @@ fn optimize<'py>(
     Ok((points, found_result(found, begin.elapsed().as_secs_f64())))
 }
 
+/// A progressive sequence measured against `references` (one per size): `(points, prefix values)`.
+#[pyfunction]
+#[pyo3(signature = (references, candidates, moves, seed, progress))]
+fn progressive<'py>(
+    py: Python<'py>,
+    references: Vec<f64>,
+    candidates: usize,
+    moves: usize,
+    seed: u64,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Vec<f64>)> {
+    let settings = jaggies::search::progressive::Progressive { candidates, moves, seed };
+    let sequence = run(py, true, progress, |p| settings.build(&references, p))?;
+    Ok((points_array(py, &sequence.points), sequence.prefix_values))
+}
+
 /// The chains of an optimisation run with these settings (for splitting it over tasks), the
 /// settings checked first (against a start of `n` points when given).
 #[pyfunction]
@@ -1202,6 +1218,7 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(partial, m)?,
         wrap_pyfunction!(merge, m)?,
         wrap_pyfunction!(optimize, m)?,
+        wrap_pyfunction!(progressive, m)?,
         wrap_pyfunction!(atlas_plan, m)?,
         wrap_pyfunction!(atlas_search, m)?,
         wrap_pyfunction!(atlas_improves, m)?,

@@ -49,6 +49,7 @@ __all__ = [
     "kinds",
     "measures",
     "optimize",
+    "progressive",
     "plot",
     "sample",
     "search",
@@ -409,6 +410,45 @@ def optimize(
         )
     finally:
         close()
+
+
+def progressive(
+    references: Any,
+    *,
+    candidates: int = 32,
+    moves: int = 20000,
+    seed: Optional[SeedLike] = None,
+    rng: Optional[SeedLike] = None,
+    progress: ProgressLike = False,
+) -> Tuple[np.ndarray, np.ndarray]:
+    """A progressive sequence; as ``jaggies atlas progressive``: one ordering of
+    ``len(references)`` points whose every prefix of ``k`` points has a low half-plane
+    discrepancy, measured against ``references[k - 1]`` (the atlas's values at sizes 1, 2, ...:
+    ``jaggies best -n k``, which the command line uses).
+
+    Grown one point at a time (the best of ``candidates`` uniform points, polished), then
+    ``moves`` single-point moves anneal the worst prefix's ratio to its reference. Returns
+    ``(points, prefix_values)``: the ``(n, 2)`` points in order and the exact discrepancy of
+    each prefix, correctly rounded. The same seed gives the command line's sequence, bit for bit.
+
+    Examples
+    --------
+    >>> points, values = jaggies.progressive([0.5, 0.5, 0.33333336496179466, 0.25], moves=200, seed=1)
+    >>> points.shape, bool(values[3] == jaggies.discrepancy(points))
+    ((4, 2), True)
+    """
+    seed = _seed(seed, rng)
+    refs = np.asarray(references, dtype=np.float64)
+    if refs.ndim != 1:
+        raise ValueError(f"references: expected one value per size, got an array of shape {refs.shape}")
+    candidates = _count("candidates", candidates)
+    moves = _count("moves", moves)
+    bar, close = _progress(progress, len(refs) + moves, f"a progressive sequence of {len(refs)} points")
+    try:
+        points, values = _jaggies.progressive([float(r) for r in refs], candidates, moves, seed, bar)
+    finally:
+        close()
+    return points, np.asarray(values, dtype=np.float64)
 
 
 def spectrum(

@@ -136,6 +136,13 @@ def optimize(
     symmetry: str = "auto",
     refinement: int = 200,
 ) -> Tuple[npt.NDArray[np.float64], Result]: ...
+def progressive(
+    references: list[float],
+    candidates: int,
+    moves: int,
+    seed: int,
+    progress: Optional[Callable[[int], Any]],
+) -> Tuple[npt.NDArray[np.float64], list[float]]: ...
 def atlas_plan(
     n: int,
     evaluations: int,
