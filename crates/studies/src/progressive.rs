@@ -23,6 +23,9 @@ pub const BASELINES: [Kind; 3] = [Kind::Sobol, Kind::HaltonScrambled, Kind::R2];
 /// The atlas's half-plane values at sizes `1..=n` (the copy built into the binary), or an
 /// [`Error::InvalidArgument`] naming `n` when a size has no entry.
 pub fn references(n: usize) -> Result<Vec<f64>, Error> {
+    if n == 0 {
+        return Err(Error::InvalidArgument { name: "n", message: "a sequence has at least one point".into() });
+    }
     (1..=n)
         .map(|k| match embedded(Measure::HalfPlane, k) {
             Some(Ok(entry)) => Ok(entry.value),
@@ -191,6 +194,7 @@ mod tests {
         assert_eq!(refs[3], 0.25, "the 2 × 2 grid");
         let e = references(65).unwrap_err().to_string();
         assert!(e.starts_with("n: ") && e.contains("no half-plane entry for 65"), "{e}");
+        assert_eq!(references(0).unwrap_err().to_string(), "n: a sequence has at least one point");
     }
 
     #[test]

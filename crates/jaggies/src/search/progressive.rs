@@ -259,6 +259,7 @@ impl Progressive {
                 return Err(Cancelled.into());
             }
         }
+        // The ratios and witnesses are the last state's; `build` evaluates the result afresh.
         climb.points = best.2;
         Ok(())
     }
