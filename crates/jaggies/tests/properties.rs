@@ -208,3 +208,15 @@ fn angular_agrees_with_the_arrangement_past_one_chunk_of_the_order() {
         assert_eq!(evaluator.evaluate(&s), reference, "{name}: evaluator");
     }
 }
+
+/// The topological sweep against the angular sweep past the sizes brute can check: 4,096 random
+/// points, the 64 × 64 grid (bundles of 64 concurrent dual lines) and a 4,181-point Fibonacci
+/// lattice (a rotated lattice: many collinear triples in no axis direction).
+#[test]
+fn the_sweep_agrees_with_angular_on_large_random_grid_and_lattice_sets() {
+    use jaggies::sampling::{generate, Kind};
+    for (kind, n) in [(Kind::Random, 4096), (Kind::Grid, 4096), (Kind::Fibonacci, 4181)] {
+        let s = generate(kind, n, 1).unwrap();
+        assert_eq!(by(&s, Algorithm::Sweep), by(&s, Algorithm::Angular), "{kind} n = {n}");
+    }
+}
