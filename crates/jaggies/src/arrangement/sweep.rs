@@ -147,7 +147,8 @@ impl Sweep<'_> {
     }
 }
 
-/// Sweeps the dual lines of the distinct `points` (with `weights`), reporting every crossing to
+/// Sweeps the dual lines of the distinct `points` (with `weights`, in lexicographic order as
+/// [`crate::sample_set::Distinct`] holds them), reporting every crossing to
 /// `visitor` and progress to `progress`, in `total_units` units over the whole sweep. Returns how
 /// many times a run of ready lines had to wait for another line through its crossing.
 pub(crate) fn sweep(
@@ -158,6 +159,7 @@ pub(crate) fn sweep(
     total_units: u64,
 ) -> Result<u64, Error> {
     let m = points.len();
+    debug_assert!(points.windows(2).all(|w| crate::predicates::cmp_lex(w[0], w[1]) == Ordering::Less));
     let mut cut: Vec<u32> = (0..m as u32).collect();
     // Top to bottom at x = −∞.
     cut.sort_by(|&a, &b| cmp_dual_at_minus_infinity(points[b as usize], points[a as usize]));
@@ -176,12 +178,10 @@ pub(crate) fn sweep(
     }
     let mut ready: Vec<u32> = (0..m.saturating_sub(1)).filter(|&i| s.ready(i)).map(|i| i as u32).collect();
 
-    // Every pair of non-parallel lines meets once.
-    let parallel_pairs: u64 = {
-        let mut xs: Vec<f64> = points.iter().map(|p| p.x).collect();
-        xs.sort_by(f64::total_cmp);
-        xs.chunk_by(|a, b| a == b).map(|g| (g.len() as u64) * (g.len() as u64 - 1) / 2).sum()
-    };
+    // Every pair of non-parallel lines meets once; parallel ones share an x, consecutive in the
+    // lexicographic order.
+    let parallel_pairs: u64 =
+        points.chunk_by(|a, b| a.x == b.x).map(|g| (g.len() as u64) * (g.len() as u64 - 1) / 2).sum();
     let total_pairs = (m as u64) * (m as u64).saturating_sub(1) / 2 - parallel_pairs;
     let (mut passed_pairs, mut reported, mut since_report, mut waited) = (0u64, 0u64, 0u32, 0u64);
 

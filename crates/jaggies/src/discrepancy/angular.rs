@@ -451,6 +451,12 @@ pub(crate) fn area_reach(key_difference: u32, lipschitz: f64) -> f64 {
     (key_difference as f64 + 2.0) * (2.0 / 2147483647.0) * lipschitz + 1e-12
 }
 
+/// Strictly inside the pixel: the centres whose areas follow the chord formula and may be pruned
+/// (on the boundary the chord shapes degenerate).
+pub(crate) fn is_interior(p: Point) -> bool {
+    p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0
+}
+
 /// `R²/2` for the distance `R` from `centre` to the farthest pixel corner, rounded up generously
 /// (it bounds a pruning interval; see [`area_reach`]).
 pub(crate) fn area_lipschitz(centre: Point) -> f64 {
@@ -555,7 +561,7 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
     let mut evaluator = Evaluation {
         pencil: &pencil,
-        interior: centre.x > 0.0 && centre.x < 1.0 && centre.y > 0.0 && centre.y < 1.0,
+        interior: is_interior(centre),
         regular,
         pruning: !*no_pruning,
         corners: CornerEvents::new(centre),

@@ -45,9 +45,7 @@ pub fn discrepancy_with_progress(
     for (v, kind) in arrangement.vertex_kinds().iter().enumerate() {
         if let VertexKind::Crossing(a, b) = *kind {
             let (p, q) = (lines[a as usize], lines[b as usize]);
-            let (left, right) = if p.x < q.x { (p, q) } else { (q, p) };
-            // Below the line is left of the direction from its right point to its left point.
-            best.offer(right, left, [Through::Sample, Through::Sample], levels.level_at(v), levels.on_at(v));
+            best.offer_below(p, q, [Through::Sample, Through::Sample], levels.level_at(v), levels.on_at(v));
         }
     }
 

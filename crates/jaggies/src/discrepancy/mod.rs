@@ -383,6 +383,19 @@ impl<'a> Best<'a> {
         self.offer_with_area(a, b, kinds, left, on, area_left_of(a, b));
     }
 
+    /// Offers the non-vertical line through `p` and `q` (`p.x ≠ q.x`) with `below` sample points
+    /// strictly below it and `on` on it, `kinds` naming `p` and `q`: below the line is left of the
+    /// direction from its right point to its left one.
+    #[inline]
+    pub(crate) fn offer_below(&mut self, p: Point, q: Point, kinds: [Through; 2], below: u32, on: u32) {
+        debug_assert!(p.x != q.x, "a vertical line has no below");
+        if p.x > q.x {
+            self.offer(p, q, kinds, below, on);
+        } else {
+            self.offer(q, p, [kinds[1], kinds[0]], below, on);
+        }
+    }
+
     /// Offers below this are dropped: no line whose float value is below it attains the maximum.
     #[inline]
     pub(crate) fn threshold(&self) -> f64 {

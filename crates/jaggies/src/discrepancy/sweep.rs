@@ -14,7 +14,7 @@
 //!
 //! Sequential: the sweep is one pass over the arrangement.
 
-use super::angular::area_lipschitz;
+use super::angular::{area_lipschitz, is_interior};
 use super::{arrangement::offer_vertical_lines, boundary_partners, distinct, fractions, Best, Discrepancy, Through};
 use crate::arrangement::sweep::{sweep, Visitor};
 use crate::construct::area_left_of;
@@ -107,25 +107,8 @@ fn partner_angle(d: &Distinct, partners: &[Point], first_partner: &[u32], l: usi
     }
 }
 
-/// Strictly inside the pixel: where the angular sweep prunes, and so do we.
-fn is_interior(p: Point) -> bool {
-    p.x > 0.0 && p.x < 1.0 && p.y > 0.0 && p.y < 1.0
-}
-
 /// Float pseudo-angles closer than this are compared exactly.
 const ANGLE_MARGIN: f64 = 1e-12;
-
-impl Offers<'_, '_> {
-    /// Offers the line from `p` to its partner `b`, with `below` samples strictly below it.
-    fn offer_partner(&mut self, p: Point, b: Point, below: u32, on: u32) {
-        // Below the line is left of the direction from its right point to its left point.
-        if p.x > b.x {
-            self.best.offer(p, b, [Through::Sample, Through::Boundary], below, on);
-        } else {
-            self.best.offer(b, p, [Through::Boundary, Through::Sample], below, on);
-        }
-    }
-}
 
 impl Visitor for Offers<'_, '_> {
     fn crossing(&mut self, lines: &[u32], above: &[u32], on: u32) {
@@ -160,8 +143,10 @@ impl Visitor for Offers<'_, '_> {
             while self.next_partner[l] < self.first_partner[l + 1] {
                 let b = self.partners[self.next_partner[l] as usize];
                 match cmp_dual_crossings_along(p, b, other) {
-                    Ordering::Less => self.offer_partner(p, b, above[k], self.d.weights[l]),
-                    Ordering::Equal => self.offer_partner(p, b, level, on),
+                    Ordering::Less => {
+                        self.best.offer_below(p, b, [Through::Sample, Through::Boundary], above[k], self.d.weights[l])
+                    }
+                    Ordering::Equal => self.best.offer_below(p, b, [Through::Sample, Through::Boundary], level, on),
                     Ordering::Greater => break,
                 }
                 self.next_partner[l] += 1;
@@ -177,7 +162,7 @@ impl Visitor for Offers<'_, '_> {
             let p = self.d.points[l];
             for i in self.next_partner[l]..self.first_partner[l + 1] {
                 let b = self.partners[i as usize];
-                self.offer_partner(p, b, above[t], self.d.weights[l]);
+                self.best.offer_below(p, b, [Through::Sample, Through::Boundary], above[t], self.d.weights[l]);
             }
         }
     }
