@@ -13,9 +13,11 @@ use std::time::Instant;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The exact algorithm; all three give the same value and witness, bit for bit. angular:
-    /// O(n² log n) time, O(n) memory; arrangement: O(n²) time and memory; brute: O(n³), the oracle.
-    /// (Default angular; only for --measure halfplane.)
+    /// The exact algorithm; all four give the same value and witness, bit for bit. angular:
+    /// O(n² log n) time, O(n) memory, skipping the centres it can bound; arrangement: O(n²) time and
+    /// memory (past --memory-limit, its levels come from the sweep); sweep: the topological sweep,
+    /// O(n²) time, O(n) memory; brute: O(n³), the oracle. (Default angular; only for --measure
+    /// halfplane.)
     #[arg(long, value_parser = algorithm_parser())]
     pub algorithm: Option<Algorithm>,
     /// The measure: halfplane (exact), random-edge (RMS error over random edges), star (exact),

@@ -51,6 +51,16 @@
 //! Skipped lines could not have replaced the best (ties keep the earlier one), so the result, witness
 //! included, is the same as without pruning; only fewer areas are built.
 //!
+//! *Skipping centres.* From 256 points (`CENTRE_BOUND_MIN_POINTS`), before a centre's entries are even
+//! made, one pass counts its points by direction range and side, unsorted, and bounds every line
+//! through it from those counts and the areas at the ranges' ends (`centre_cannot_improve`): when
+//! no line can come within the margin of the best so far, the centre is skipped. A pilot of every
+//! 32nd centre (`PILOT_STRIDE`) runs first so that the rest start from a best near the maximum; where
+//! the bound keeps failing (lattices, whose every centre reaches it), it backs off. On 4,096 random
+//! points 97% of the centres are skipped, and a skipped centre costs about a fifth of a sweep: one
+//! key per point and `O(F)` for the ranges (docs/benchmarks.md, "Large n"). A skipped centre holds no
+//! contender, so the value and the witness are the same as without it.
+//!
 //! *Parallelism.* The per-point sweeps are independent; with enough points they run on the current
 //! rayon pool (`sweep_centres`), each split of the range of centres keeping one running best. The
 //! best keeps every line within a margin of the float maximum and `Best::finish` decides among
@@ -59,12 +69,13 @@
 
 use super::{boundary_partners, distinct, fractions, Best, Contender, Discrepancy, Through};
 use crate::construct::area_left_of;
-use crate::construct::fast::{area_left_of_chord, coordinates_are_regular, Edge};
+use crate::construct::fast::{area_left_of_chord, areas_left_of_lines_through_interior, coordinates_are_regular, Edge};
 use crate::predicates::{cmp_pencil_direction, cmp_pencil_keys, pencil_half, pencil_key, Point, Sign};
 use crate::progress::{Cancelled, Progress, Quiet};
 use crate::sample_set::{Distinct, SampleSet};
 use rayon::prelude::*;
 use std::cmp::Ordering;
+use wide::f64x4;
 
 /// Below this many distinct points the sweeps run on the calling thread: spawning costs more than
 /// it saves.
@@ -87,8 +98,17 @@ pub(crate) struct Scratch {
     fine_counts: Vec<u32>,
     /// The lines a sweep evaluates, collected before any is evaluated (see [`sweep`]).
     candidates: Vec<Candidate>,
-    /// Construct every area (tests compare this with the pruned sweep).
+    /// Construct every area and sweep every centre (tests compare this with the pruned sweep).
     no_pruning: bool,
+    /// The centre bound's direction histogram and its rare edge entries ([`centre_cannot_improve`]).
+    bound: BoundScratch,
+    /// Centres to sweep without trying the bound first, and how many after the next failure: the
+    /// bound backs off where it keeps failing (on a lattice, where every centre reaches the
+    /// maximum, it would cost a fifth of the sweep for nothing).
+    bound_wait: u32,
+    bound_backoff: u32,
+    /// How many centres the bound skipped (tests and measurements).
+    skipped_centres: usize,
     /// The contenders' allocation, kept between evaluations.
     contenders: Vec<Contender>,
 }
@@ -135,21 +155,36 @@ pub(crate) fn sweep_centres<'f>(
     progress: &dyn Progress,
 ) -> Result<Best<'f>, Cancelled> {
     let regular = coordinates_are_regular(&d.points);
-    range
-        .into_par_iter()
-        .try_fold(
-            || (Scratch::default(), Best::new(fractions)),
-            |(mut scratch, mut best), i| {
-                if !progress.advance(d.weights[i] as u64) {
-                    return Err(Cancelled);
-                }
-                sweep(d, weights, i, regular, &mut scratch, &mut best);
-                Ok((scratch, best))
-            },
-        )
-        .map(|r| r.map(|(_, best)| best))
-        .try_reduce(|| Best::new(fractions), |a, b| Ok(a.merge(b)))
+    // A pilot of every PILOT_STRIDE-th centre first, so that the rest start from a best near the
+    // maximum and the centre bound skips most of them; the pilot's contenders are merged once, at
+    // the end, and the rest only borrow its value.
+    let start = range.start;
+    let is_pilot = move |i: &usize| (i - start) % PILOT_STRIDE == 0;
+    let sweep_some = |pilot: bool, seed: f64| {
+        range
+            .clone()
+            .into_par_iter()
+            .filter(|i| is_pilot(i) == pilot)
+            .try_fold(
+                || (Scratch::default(), Best::from_parts(fractions, seed, 0, Vec::new())),
+                |(mut scratch, mut best), i| {
+                    if !progress.advance(d.weights[i] as u64) {
+                        return Err(Cancelled);
+                    }
+                    sweep(d, weights, i, regular, &mut scratch, &mut best);
+                    Ok((scratch, best))
+                },
+            )
+            .map(|r| r.map(|(_, best)| best))
+            .try_reduce(|| Best::new(fractions), |a, b| Ok(a.merge(b)))
+    };
+    let pilot = sweep_some(true, f64::NEG_INFINITY)?;
+    let rest = sweep_some(false, pilot.value())?;
+    Ok(pilot.merge(rest))
 }
+
+/// [`sweep_centres`] sweeps every `PILOT_STRIDE`-th centre first.
+const PILOT_STRIDE: usize = 32;
 
 /// Sequential, with caller-provided buffers (`weights` from [`weights_with_partners`]): the inner
 /// loop of searches that evaluate many small sets.
@@ -465,6 +500,218 @@ pub(crate) fn area_lipschitz(centre: Point) -> f64 {
     (dx * dx + dy * dy) / 2.0 * (1.0 + 1e-9)
 }
 
+/// From this many distinct points a centre's sweep is first bounded ([`centre_cannot_improve`]);
+/// below it the bound costs about what the sweep does.
+const CENTRE_BOUND_MIN_POINTS: usize = 256;
+/// At most this many centres are swept without trying the bound between two tries that fail.
+const MAX_BOUND_BACKOFF: u32 = 16;
+/// The bound constructs areas at the ends of groups of `2^AREA_GROUP_BITS` ranges first.
+const AREA_GROUP_BITS: u32 = 3;
+
+/// The `i`-th distinct point as a centre, for [`centre_cannot_improve`]: the set, its weights (as
+/// [`weights_with_partners`]), and the weights after the centre and of the centre.
+struct CentreBound<'a> {
+    d: &'a Distinct,
+    i: usize,
+    weights: &'a [u32],
+    after_weight: u32,
+}
+
+impl<'a> CentreBound<'a> {
+    fn new(d: &'a Distinct, weights: &'a [u32], i: usize) -> CentreBound<'a> {
+        CentreBound { d, i, weights, after_weight: weights[i + 1..d.len()].iter().sum() }
+    }
+
+    fn centre_weight(&self) -> u32 {
+        self.d.weights[self.i]
+    }
+}
+
+/// Buffers of [`centre_cannot_improve`], reused across centres.
+#[derive(Default)]
+pub(crate) struct BoundScratch {
+    histogram: Vec<[u32; 4]>,
+    /// The folded directions `(1 − |t|, t)` of the ranges' ends, for the number of ranges they
+    /// were made for (the same for every centre of a set).
+    ends_ux: Vec<f64>,
+    ends_uy: Vec<f64>,
+    ends_bits: u32,
+    /// The areas at the ends of the area groups, then at the ends inside one group.
+    group_areas: Vec<f64>,
+    inner_areas: [f64; 1 << AREA_GROUP_BITS],
+}
+
+/// True when no line through this interior centre can come within the margin of the best so far
+/// ([`Best::cannot_improve`]), so that its sweep (the keys' entries, the sort and both passes) can
+/// be skipped.
+///
+/// The folded directions are cut into `F` ranges of equal key width (`F` about half the points,
+/// from 16 to 8,192), and the points are counted by range and by side of the centre, unsorted: one
+/// pass that computes each point's key and adds its weight ([`DirectionRanges::fill`]). A line whose
+/// direction lies in a closed range has, strictly left of it, every point after the centre whose
+/// direction is certainly past the range and every point before it whose direction is certainly
+/// short of it; the points of the range itself may be left, on or right; the centre is on it
+/// ([`DirectionRanges::counts`]). Its area is within the areas at the range's two ends (exact
+/// directions: whole numbers of key units) and the Lipschitz bound [`area_reach`] in between.
+/// `|area − count/n|` is convex in both, so the corners of that box bound every line of the range.
+///
+/// The areas come four at a time ([`areas_left_of_lines_through_interior`]), first at the ends of
+/// groups of `2^AREA_GROUP_BITS` ranges only, each range then bounded by the Lipschitz bound from
+/// both ends of its group; a group that fails is tried again with the areas at each of its ranges'
+/// ends. A centre is skipped only when every range passes, which needs a best so far (see the
+/// pilot in [`sweep_centres`]). Skipping a centre changes nothing, witness included: none of its
+/// lines could have become a contender.
+fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scratch: &mut BoundScratch) -> bool {
+    if !best.has_value() {
+        return false;
+    }
+    let centre = bound.d.points[bound.i];
+    let BoundScratch { histogram, ends_ux, ends_uy, ends_bits, group_areas, inner_areas } = scratch;
+    let ranges = DirectionRanges::fill(bound, histogram);
+    let (bits, shift) = (ranges.bits, ranges.shift);
+    if *ends_bits != bits || ends_ux.is_empty() {
+        // Inverse of the pseudo-angle t = dy / (dx + |dy|) on the folded half: (1 − |t|, t), at the
+        // exact keys b << shift. The first end (straight down) is not a folded direction: its area
+        // is set apart below. The last, 2^32, is past every key: straight up.
+        let end = |b: usize| {
+            let t = (((b as u64) << shift) as f64 / 2147483647.0 - 1.0).clamp(-1.0, 1.0);
+            if b == 0 {
+                (1.0, 0.0)
+            } else {
+                (1.0 - t.abs(), t)
+            }
+        };
+        (*ends_ux, *ends_uy) = (0..=ranges.len()).map(end).unzip();
+        *ends_bits = bits;
+    }
+    let areas_at = |ends: &mut dyn Iterator<Item = usize>, out: &mut [f64]| {
+        for chunk in out.chunks_mut(4) {
+            let (mut ux, mut uy) = ([1.0; 4], [0.0; 4]);
+            for (lane, b) in (0..chunk.len()).zip(&mut *ends) {
+                (ux[lane], uy[lane]) = (ends_ux[b], ends_uy[b]);
+            }
+            let areas = areas_left_of_lines_through_interior(centre, f64x4::from(ux), f64x4::from(uy)).to_array();
+            chunk.copy_from_slice(&areas[..chunk.len()]);
+        }
+    };
+    let group = 1usize << AREA_GROUP_BITS.min(bits);
+    let groups = ranges.len() / group;
+    group_areas.resize(groups + 1, 0.0);
+    areas_at(&mut (0..=groups).map(|g| g * group), group_areas);
+    // Straight down, the left side is everything right of the centre.
+    group_areas[0] = 1.0 - centre.x;
+    // The area moves by at most `slope` per range of the way (rounding included: `area_reach` of
+    // whole ranges is linear in their number, up to its constant terms, which `slack` holds).
+    let slack = area_reach(0, lipschitz) + 1e-12;
+    let slope = area_reach(1 << shift, lipschitz) - area_reach(0, lipschitz);
+    let (threshold, per_point) = (best.threshold(), 1.0 / bound.d.n as f64);
+    // `k/n` as `k · (1/n)`, within an ulp of `fractions[k]`: inside `slack`.
+    let passes = |(certain, uncertain): (u32, u32), low: f64, high: f64| {
+        let (least, most) = (certain as f64 * per_point, (certain + uncertain) as f64 * per_point);
+        (most - low < threshold) & (high - least < threshold)
+    };
+    let mut running = (0, bound.after_weight);
+    let mut counts = [(0, 0); 1 << AREA_GROUP_BITS];
+    for g in 0..groups {
+        let from = g * group;
+        ranges.counts(from..from + group, &mut running, bound.centre_weight(), &mut counts);
+        let (area_from, area_to) = (group_areas[g], group_areas[g + 1]);
+        // No short-circuit: the loop has no branch and vectorises.
+        let coarse = counts[..group].iter().enumerate().fold(true, |all, (k, &c)| {
+            let (ahead, behind) = ((k + 1) as f64, (group - k) as f64);
+            let high = (area_from + slope * ahead).min(area_to + slope * behind) + slack;
+            let low = (area_from - slope * ahead).max(area_to - slope * behind) - slack;
+            all & passes(c, low, high)
+        });
+        if coarse {
+            continue;
+        }
+        inner_areas[0] = area_from;
+        areas_at(&mut (from + 1..from + group), &mut inner_areas[1..group]);
+        let reach = slope / 2.0 + slack;
+        let fine = counts[..group].iter().enumerate().all(|(k, &c)| {
+            let end = if k + 1 == group { area_to } else { inner_areas[k + 1] };
+            let middle = (inner_areas[k] + end) / 2.0;
+            passes(c, middle - reach, middle + reach)
+        });
+        if !fine {
+            return false;
+        }
+    }
+    true
+}
+
+/// [`centre_cannot_improve`]'s direction ranges: the folded directions cut into `2^bits` ranges of
+/// `2^shift` key units each, with the weights of the centre's points by range and side (`[before,
+/// after]`) and of those among them whose key is exactly the range's lower end (`[.., before,
+/// after]`), in `histogram` (one more slot, empty, past the last range).
+struct DirectionRanges<'h> {
+    bits: u32,
+    shift: u32,
+    histogram: &'h [[u32; 4]],
+}
+
+impl<'h> DirectionRanges<'h> {
+    /// About half as many ranges as points, from 16 to 8,192: about two points per range.
+    fn fill(bound: &CentreBound, histogram: &'h mut Vec<[u32; 4]>) -> DirectionRanges<'h> {
+        let (d, i) = (bound.d, bound.i);
+        let centre = d.points[i];
+        let m = d.len();
+        let bits = (usize::BITS - (m - 1).leading_zeros()).saturating_sub(1).clamp(4, 13);
+        let shift = 32 - bits;
+        histogram.clear();
+        histogram.resize((1 << bits) + 1, [0; 4]);
+        let low_bits = (1u32 << shift) - 1;
+        let unit_weights = d.n as usize == m;
+        let mut add = |j: usize, q: Point, half: Sign, side: usize| {
+            let key = pencil_key(centre, q, half);
+            let range = (key >> shift) as usize;
+            let weight = if unit_weights { 1 } else { bound.weights[j] };
+            histogram[range][side] += weight;
+            // Rare for generic points, common for lattices (`t = ±1/2` is a multiple of any range).
+            if key & low_bits == 0 {
+                histogram[range][2 + side] += weight;
+            }
+        };
+        for (j, &q) in d.points[..i].iter().enumerate() {
+            add(j, q, Sign::Negative, 0);
+        }
+        for (j, &q) in d.points.iter().enumerate().skip(i + 1) {
+            add(j, q, Sign::Positive, 1);
+        }
+        DirectionRanges { bits, shift, histogram }
+    }
+
+    fn len(&self) -> usize {
+        1 << self.bits
+    }
+
+    /// `(certain, uncertain)` for each of the consecutive ranges `ranges` into `out`: a line whose
+    /// direction is in the closed range has `certain ≤ left` and `left + on ≤ certain + uncertain`.
+    /// `running` is `(weight before the centre short of the first range, weight after it past
+    /// everything before the first range)`, and is left so for the next range.
+    ///
+    /// A computed key is within `0.51` units of the exact one ([`pencil_key`]), so a key `k ≤ lo −
+    /// 1` is certainly short of `lo`, and `k ≥ hi + 1` certainly past `hi`: only the points whose key
+    /// is exactly the next range's lower end are uncertain for a range beyond its own points.
+    fn counts(
+        &self,
+        ranges: std::ops::Range<usize>,
+        running: &mut (u32, u32),
+        centre_weight: u32,
+        out: &mut [(u32, u32)],
+    ) {
+        let (short, past) = running;
+        for (range, slot) in ranges.zip(out) {
+            let [before, after, ..] = self.histogram[range];
+            *past -= after;
+            let [.., edge_before, edge_after] = self.histogram[range + 1];
+            *slot = (*short + *past - edge_after, before + after + edge_before + edge_after + centre_weight);
+            *short += before;
+        }
+    }
+}
+
 /// The directions from an interior centre to the pixel's corners, as events of the sweep: between
 /// two events, the forward and the backward ray of the rotating line leave the pixel through fixed
 /// edges, so each line's area is a fixed-shape polygon ([`area_left_of_chord`]).
@@ -516,6 +763,32 @@ impl CornerEvents {
     }
 }
 
+/// Every other point of the `i`-th centre and every partner, with its key and side, into `entries`
+/// (`m − 1` points, then the partners): the points after the centre are the ones left of the
+/// starting direction. The distinct points are in lexicographic order, so the points after the
+/// centre are those after it in the array: no comparison needed.
+fn fill_entries(d: &Distinct, i: usize, partners: &[Point], entries: &mut [u64]) {
+    let centre = d.points[i];
+    let m = d.len();
+    let entry = |j: usize, q: Point, half: Sign| {
+        let after = (half == Sign::Positive) as u64;
+        (pencil_key(centre, q, half) as u64) << 32 | after << 31 | j as u64
+    };
+    // The keys first, then (in the sort) the bucket counts: apart, the key loops have no scattered
+    // store and the compiler runs them two lanes at a time.
+    let (before, rest) = entries.split_at_mut(i);
+    let (after, partner_slots) = rest.split_at_mut(m - 1 - i);
+    for (j, (slot, &q)) in before.iter_mut().zip(&d.points[..i]).enumerate() {
+        *slot = entry(j, q, Sign::Negative);
+    }
+    for (j, (slot, &q)) in after.iter_mut().zip(&d.points[i + 1..]).enumerate() {
+        *slot = entry(i + 1 + j, q, Sign::Positive);
+    }
+    for (k, (slot, &b)) in partner_slots.iter_mut().zip(partners).enumerate() {
+        *slot = entry(m + k, b, pencil_half(centre, b));
+    }
+}
+
 /// Evaluates every candidate line through the `i`-th distinct point that this point is responsible
 /// for: group lines where it is lexicographically smallest, and its single-point candidates.
 /// `regular` is [`coordinates_are_regular`] of the set: when false, the chord formula is not used.
@@ -527,35 +800,42 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     debug_assert_eq!(weights.len(), m + 6, "weights of the points, then zeros for partners");
     let partners = boundary_partners(centre);
     let pencil = Pencil { d, centre, partners: partners.as_slice() };
-    let Scratch { order, unsorted, bucket_counts, fine_counts, candidates, no_pruning, .. } = scratch;
+    let Scratch {
+        order,
+        unsorted,
+        bucket_counts,
+        fine_counts,
+        candidates,
+        no_pruning,
+        bound: bound_scratch,
+        bound_wait,
+        bound_backoff,
+        skipped_centres,
+        ..
+    } = scratch;
 
-    // Every other point and every partner, with its key and side; the points after the centre are
-    // the ones left of the starting direction. The distinct points are in lexicographic order, so
-    // the points after the centre are those after it in the array: no comparison needed.
-    let entry = |j: usize, q: Point, half: Sign| {
-        let after = (half == Sign::Positive) as u64;
-        (pencil_key(centre, q, half) as u64) << 32 | after << 31 | j as u64
-    };
+    let lipschitz = area_lipschitz(centre);
+    if !*no_pruning && regular && m >= CENTRE_BOUND_MIN_POINTS && is_interior(centre) {
+        if *bound_wait > 0 {
+            *bound_wait -= 1;
+        } else if centre_cannot_improve(&CentreBound::new(d, weights, i), lipschitz, best, bound_scratch) {
+            *bound_backoff = 0;
+            *skipped_centres += 1;
+            return;
+        } else {
+            *bound_backoff = (2 * *bound_backoff).clamp(1, MAX_BOUND_BACKOFF);
+            *bound_wait = *bound_backoff;
+        }
+    }
     let entries = m - 1 + pencil.partners.len();
     // Every slot of these buffers is written before it is read: grow them, never clear them.
     grow(unsorted, entries);
     grow(order, entries);
     grow(candidates, entries.min(CHUNK + 1));
-    // The keys first, then the bucket counts: apart, the key loops have no scattered store and
-    // the compiler runs them two lanes at a time.
-    let (before, rest) = unsorted[..entries].split_at_mut(i);
-    let (after, partner_slots) = rest.split_at_mut(m - 1 - i);
-    for (j, (slot, &q)) in before.iter_mut().zip(&d.points[..i]).enumerate() {
-        *slot = entry(j, q, Sign::Negative);
-    }
-    for (j, (slot, &q)) in after.iter_mut().zip(&d.points[i + 1..]).enumerate() {
-        *slot = entry(i + 1 + j, q, Sign::Positive);
-    }
-    for (k, (slot, &b)) in partner_slots.iter_mut().zip(pencil.partners).enumerate() {
-        *slot = entry(m + k, b, pencil_half(centre, b));
-    }
+    fill_entries(d, i, pencil.partners, &mut unsorted[..entries]);
     let mut left: u32 = weights[i + 1..m].iter().sum();
     let unit_weights = d.n as usize == m;
+    let corners = CornerEvents::new(centre);
     let order = sort_entries(&mut unsorted[..entries], &mut order[..entries], bucket_counts, fine_counts);
 
     // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
@@ -564,9 +844,9 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
         interior: is_interior(centre),
         regular,
         pruning: !*no_pruning,
-        corners: CornerEvents::new(centre),
+        corners,
         last_area: None,
-        lipschitz: area_lipschitz(centre),
+        lipschitz,
     };
 
     // Pass 1 cuts the order into groups and collects the lines to evaluate; pass 2 evaluates them.
@@ -720,6 +1000,8 @@ fn after_mask(entry: u64) -> u32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::discrepancy::CONTENDER_MARGIN;
+    use crate::predicates::{is_after, sign_of_sum_of_products};
 
     fn generated(seed: u64, n: usize) -> SampleSet {
         // Lattices and random points, with duplicates.
@@ -785,6 +1067,159 @@ mod tests {
             );
             assert_eq!(pruned, full, "seed {seed}");
         }
+    }
+
+    /// Sets past [`CENTRE_BOUND_MIN_POINTS`], where whole centres are skipped: random points,
+    /// lattices (whose keys fall on the ranges' ends, `t = ±1/2`), duplicates and points on the
+    /// pixel's edges.
+    fn bounded(seed: u64) -> SampleSet {
+        let n = CENTRE_BOUND_MIN_POINTS + (seed as usize * 37) % 300;
+        let mut points = generated(seed, n).points().to_vec();
+        match seed % 4 {
+            1 => points.extend_from_within(..n / 3),
+            2 => points.iter_mut().step_by(5).for_each(|p| p.x = 0.0),
+            _ => {}
+        }
+        SampleSet::new(points).unwrap()
+    }
+
+    #[test]
+    fn skipping_centres_changes_nothing_not_even_the_witness() {
+        let mut skipped = 0;
+        for seed in 0..24u64 {
+            let set = bounded(seed);
+            let d = distinct(&set);
+            let (fractions, weights) = (fractions(d.n), weights_with_partners(&d));
+            let mut scratch = Scratch::default();
+            let pruned = discrepancy_of_distinct(&d, &fractions, &weights, &mut scratch);
+            skipped += scratch.skipped_centres;
+            let full = discrepancy_of_distinct(
+                &d,
+                &fractions,
+                &weights,
+                &mut Scratch { no_pruning: true, ..Scratch::default() },
+            );
+            assert_eq!(pruned, full, "seed {seed}");
+        }
+        // The bound is not vacuous: these sets skip thousands of their centres.
+        assert!(skipped > 1000, "{skipped} centres skipped");
+    }
+
+    /// The bound against brute force, centre by centre: never below the largest value of a line
+    /// through the centre (every other point's line and every single-point candidate, counted with
+    /// `orient2d`), and below it by little enough to skip most random centres against a best 1.3
+    /// times their own.
+    #[test]
+    fn the_centre_bound_is_never_below_a_line_through_the_centre() {
+        let mut skippable = 0;
+        let mut interior = 0;
+        for seed in 0..8u64 {
+            let set = bounded(seed);
+            let d = distinct(&set);
+            let (fractions, weights) = (fractions(d.n), weights_with_partners(&d));
+            let m = d.len();
+            let mut scratch = BoundScratch::default();
+            for i in 0..m {
+                let centre = d.points[i];
+                if !is_interior(centre) {
+                    continue;
+                }
+                interior += 1;
+                let mut own = Best::new(&fractions);
+                for (j, &q) in d.points.iter().enumerate() {
+                    if j != i {
+                        let (left, on) = super::super::brute::count(&d, centre, q);
+                        own.offer(centre, q, [Through::Sample, Through::Sample], left, on);
+                    }
+                }
+                let partners = boundary_partners(centre);
+                for &b in partners.as_slice() {
+                    let (left, on) = super::super::brute::count(&d, centre, b);
+                    own.offer(centre, b, [Through::Sample, Through::Boundary], left, on);
+                }
+                let (value, ..) = own.into_parts();
+                let bound = CentreBound::new(&d, &weights, i);
+                let mut skips = |best_value: f64| {
+                    let best = Best::from_parts(&fractions, best_value + CONTENDER_MARGIN, 0, Vec::new());
+                    centre_cannot_improve(&bound, area_lipschitz(centre), &best, &mut scratch)
+                };
+                assert!(!skips(value), "seed {seed}, centre {i} {centre:?}: skipped at its own value {value}");
+                skippable += skips(1.3 * value) as usize;
+            }
+        }
+        assert!(4 * skippable > interior, "{skippable} of {interior} interior centres skippable at 1.3 × their value");
+    }
+
+    /// Whether the folded direction of `q` from `centre` is at most (`Less`), at (`Equal`) or past
+    /// the exact key `end`, exactly: `t = dy/(dx + |dy|)` against `T = end/K − 1` (`K = 2^31 − 1`) is
+    /// the sign of `dy·K − (end − K)·(dx + |dy|)`, a sum of products of doubles.
+    fn cmp_direction_with_key(centre: Point, q: Point, end: u64) -> Ordering {
+        let fold = if is_after(centre, q) { 1.0 } else { -1.0 };
+        let up = match (fold * q.y).partial_cmp(&(fold * centre.y)).unwrap() {
+            Ordering::Greater => 1.0,
+            Ordering::Less => -1.0,
+            Ordering::Equal => 0.0,
+        };
+        let (k, e) = (2147483647.0, end as f64 - 2147483647.0);
+        let s = sign_of_sum_of_products(&[
+            (k, fold * q.y, false),
+            (k, fold * centre.y, true),
+            (e, fold * q.x, true),
+            (e, fold * centre.x, false),
+            (e, up * fold * q.y, true),
+            (e, up * fold * centre.y, false),
+        ]);
+        s.as_ordering()
+    }
+
+    /// The count bounds of every direction range against brute force: for the line from each
+    /// centre through every other point and every single-point candidate, in each range that holds
+    /// its direction exactly (two, when it is a range's end), `certain ≤ left` and `left + on ≤
+    /// certain + uncertain`, with `left` and `on` counted by `orient2d`. The lattices put many
+    /// points' keys on the ranges' ends.
+    #[test]
+    fn every_range_bounds_the_counts_of_its_lines() {
+        let mut on_an_end = 0;
+        for seed in 0..8u64 {
+            let set = bounded(seed);
+            let d = distinct(&set);
+            let weights = weights_with_partners(&d);
+            let m = d.len();
+            let mut histogram = Vec::new();
+            for i in (0..m).step_by(3) {
+                let centre = d.points[i];
+                let partners = boundary_partners(centre);
+                let bound = CentreBound::new(&d, &weights, i);
+                let ranges = DirectionRanges::fill(&bound, &mut histogram);
+                let mut counts = vec![(0, 0); ranges.len()];
+                ranges.counts(0..ranges.len(), &mut (0, bound.after_weight), bound.centre_weight(), &mut counts);
+                let others = d.points.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, &q)| q);
+                for q in others.chain(partners.as_slice().iter().copied()) {
+                    let (left, on) = crate::discrepancy::brute::count(&d, centre, q);
+                    // Left of the folded direction, as the sweep counts.
+                    let (left, on) = if is_after(centre, q) { (left, on) } else { (d.n - left - on, on) };
+                    let key = pencil_key(centre, q, pencil_half(centre, q)) as u64 >> ranges.shift;
+                    let mut held = 0;
+                    for range in key.saturating_sub(1)..=(key + 1).min(ranges.len() as u64 - 1) {
+                        let (lo, hi) = (range << ranges.shift, (range + 1) << ranges.shift);
+                        let (from_lo, to_hi) =
+                            (cmp_direction_with_key(centre, q, lo), cmp_direction_with_key(centre, q, hi));
+                        if from_lo == Ordering::Less || to_hi == Ordering::Greater {
+                            continue;
+                        }
+                        held += 1;
+                        on_an_end += (from_lo == Ordering::Equal || to_hi == Ordering::Equal) as usize;
+                        let (certain, uncertain) = counts[range as usize];
+                        assert!(
+                            certain <= left && left + on <= certain + uncertain,
+                            "seed {seed}, centre {centre:?}, q {q:?}, range {range}: {certain} + {uncertain} against {left}, {on}"
+                        );
+                    }
+                    assert!(held >= 1, "seed {seed}, centre {centre:?}, q {q:?}: in no range near its key");
+                }
+            }
+        }
+        eprintln!("{on_an_end} lines on a range's end");
     }
 
     #[test]
