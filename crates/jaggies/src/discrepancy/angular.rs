@@ -503,6 +503,8 @@ pub(crate) fn area_lipschitz(centre: Point) -> f64 {
 /// From this many distinct points a centre's sweep is first bounded ([`centre_cannot_improve`]);
 /// below it the bound costs about what the sweep does.
 const CENTRE_BOUND_MIN_POINTS: usize = 256;
+/// [`DirectionRanges::bits_for`]: about this many ranges per unit of `1/D`.
+const RANGES_PER_INVERSE_VALUE: f64 = 32.0;
 /// At most this many centres are swept without trying the bound between two tries that fail.
 const MAX_BOUND_BACKOFF: u32 = 16;
 /// The bound constructs areas at the ends of groups of `2^AREA_GROUP_BITS` ranges first.
@@ -545,8 +547,8 @@ pub(crate) struct BoundScratch {
 /// ([`Best::cannot_improve`]), so that its sweep (the keys' entries, the sort and both passes) can
 /// be skipped.
 ///
-/// The folded directions are cut into `F` ranges of equal key width (`F` about half the points,
-/// from 16 to 8,192), and the points are counted by range and by side of the centre, unsorted: one
+/// The folded directions are cut into `F` ranges of equal key width (`F` about `32/D` for the
+/// best so far `D`, at most half the points: [`DirectionRanges::bits_for`]), and the points are counted by range and by side of the centre, unsorted: one
 /// pass that computes each point's key and adds its weight ([`DirectionRanges::fill`]). A line whose
 /// direction lies in a closed range has, strictly left of it, every point after the centre whose
 /// direction is certainly past the range and every point before it whose direction is certainly
@@ -567,7 +569,7 @@ fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scrat
     }
     let centre = bound.d.points[bound.i];
     let BoundScratch { histogram, ends_ux, ends_uy, ends_bits, group_areas, inner_areas } = scratch;
-    let ranges = DirectionRanges::fill(bound, histogram);
+    let ranges = DirectionRanges::fill(bound, DirectionRanges::bits_for(bound.d.len(), best.value()), histogram);
     let (bits, shift) = (ranges.bits, ranges.shift);
     if *ends_bits != bits || ends_ux.is_empty() {
         // Inverse of the pseudo-angle t = dy / (dx + |dy|) on the folded half: (1 − |t|, t), at the
@@ -652,12 +654,11 @@ struct DirectionRanges<'h> {
 }
 
 impl<'h> DirectionRanges<'h> {
-    /// About half as many ranges as points, from 16 to 8,192: about two points per range.
-    fn fill(bound: &CentreBound, histogram: &'h mut Vec<[u32; 4]>) -> DirectionRanges<'h> {
+    /// Counts the points of the centre into `2^bits` ranges ([`DirectionRanges::bits_for`]).
+    fn fill(bound: &CentreBound, bits: u32, histogram: &'h mut Vec<[u32; 4]>) -> DirectionRanges<'h> {
         let (d, i) = (bound.d, bound.i);
         let centre = d.points[i];
         let m = d.len();
-        let bits = (usize::BITS - (m - 1).leading_zeros()).saturating_sub(1).clamp(4, 13);
         let shift = 32 - bits;
         histogram.clear();
         histogram.resize((1 << bits) + 1, [0; 4]);
@@ -680,6 +681,17 @@ impl<'h> DirectionRanges<'h> {
             add(j, q, Sign::Positive, 1);
         }
         DirectionRanges { bits, shift, histogram }
+    }
+
+    /// How many ranges (as bits) for `m` points against a best of `value`: the fewer, the cheaper
+    /// the checks, and the looser the area bound, whose slack per range is about `π/F` times the
+    /// area's Lipschitz constant and must stay well below `value`. So `F ≈ RANGES_PER_INVERSE_VALUE
+    /// / value`, at most about half the points (two points per range: the counts' slack), from 16
+    /// to 2^20.
+    fn bits_for(m: usize, value: f64) -> u32 {
+        let for_points = (usize::BITS - (m - 1).leading_zeros()).saturating_sub(1);
+        let for_value = (RANGES_PER_INVERSE_VALUE / value).log2().ceil().clamp(0.0, 32.0) as u32;
+        for_points.min(for_value).clamp(4, 20)
     }
 
     fn len(&self) -> usize {
@@ -1190,7 +1202,7 @@ mod tests {
                 let centre = d.points[i];
                 let partners = boundary_partners(centre);
                 let bound = CentreBound::new(&d, &weights, i);
-                let ranges = DirectionRanges::fill(&bound, &mut histogram);
+                let ranges = DirectionRanges::fill(&bound, DirectionRanges::bits_for(m, 1.0 / 64.0), &mut histogram);
                 let mut counts = vec![(0, 0); ranges.len()];
                 ranges.counts(0..ranges.len(), &mut (0, bound.after_weight), bound.centre_weight(), &mut counts);
                 let others = d.points.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, &q)| q);

@@ -119,10 +119,16 @@ pub fn partial(set: &SampleSet, range: Range<usize>, progress: &dyn Progress) ->
     fill_weights_with_partners(&d, &mut weights);
     let best = sweep_centres(&d, &weights, &fractions, range.clone(), progress)?;
     let (largest, non_finite, contenders) = best.into_parts();
-    let lines = contenders
+    let mut lines: Vec<PartialLine> = contenders
         .into_iter()
         .map(|c| PartialLine { a: c.a, b: c.b, kinds: c.kinds, left: c.left, on: c.on, value: c.value })
         .collect();
+    // The contenders come in the order the threads merged them: sorted, a partial is the same
+    // file whatever the threads (the merge does not need it, but `diff` and caches do).
+    lines.sort_by_key(|l| {
+        let bits = |p: Point| (p.x.to_bits(), p.y.to_bits());
+        (bits(l.a), bits(l.b), l.kinds.map(|k| k == Through::Boundary), l.left, l.on)
+    });
     Ok(Partial {
         fingerprint: fingerprint(set),
         n: d.n,
@@ -206,6 +212,25 @@ mod tests {
     use super::*;
     use crate::progress::Quiet;
     use crate::sampling::{generate, Kind};
+
+    #[test]
+    fn a_partial_is_the_same_whatever_the_threads() {
+        // Past the centre bound's threshold, so that the pilot and the skipping are in play; the
+        // grid's many lines within the margin make the order of the contenders matter.
+        for (kind, n) in [(Kind::Random, 700), (Kind::Grid, 1024)] {
+            let set = generate(kind, n, 5).unwrap();
+            let m = centres(&set);
+            let run = |threads: usize| {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+                pool.install(|| partial(&set, m / 4..m, &Quiet).unwrap())
+            };
+            let one = run(1);
+            assert!(one.lines.len() > 1 || kind == Kind::Random, "{kind:?}: {} lines", one.lines.len());
+            for threads in [2, 3] {
+                assert_eq!(run(threads), one, "{kind:?}, {threads} threads");
+            }
+        }
+    }
 
     #[test]
     fn every_split_gives_the_single_run_bit_for_bit() {
