@@ -100,7 +100,7 @@ pub(crate) struct Scratch {
     candidates: Vec<Candidate>,
     /// Construct every area and sweep every centre (tests compare this with the pruned sweep).
     no_pruning: bool,
-    /// The centre bound's direction histogram and its rare edge entries ([`centre_cannot_improve`]).
+    /// The buffers of [`centre_cannot_improve`].
     bound: BoundScratch,
     /// Centres to sweep without trying the bound first, and how many after the next failure: the
     /// bound backs off where it keeps failing (on a lattice, where every centre reaches the
@@ -548,8 +548,9 @@ pub(crate) struct BoundScratch {
 /// be skipped.
 ///
 /// The folded directions are cut into `F` ranges of equal key width (`F` about `32/D` for the
-/// best so far `D`, at most half the points: [`DirectionRanges::bits_for`]), and the points are counted by range and by side of the centre, unsorted: one
-/// pass that computes each point's key and adds its weight ([`DirectionRanges::fill`]). A line whose
+/// best so far `D`, at most half the points: [`DirectionRanges::bits_for`]), and the points are
+/// counted by range and by side of the centre, unsorted: one pass that computes each point's key
+/// and adds its weight ([`DirectionRanges::fill`]). A line whose
 /// direction lies in a closed range has, strictly left of it, every point after the centre whose
 /// direction is certainly past the range and every point before it whose direction is certainly
 /// short of it; the points of the range itself may be left, on or right; the centre is on it
