@@ -61,6 +61,27 @@ fn every_path_agrees_with_brute_bit_for_bit_on_ten_thousand_degenerate_sets() {
     }
 }
 
+/// Past 256 distinct points the angular sweep bounds each centre first and skips those that cannot
+/// reach the best so far (after a pilot of every 32nd centre): every family at 260–420 points,
+/// where brute can still run, so that the skipping path meets the oracle and not only the other
+/// fast paths. Most random centres are skipped here; lattices and duplicates back off.
+#[test]
+fn every_path_agrees_with_brute_where_angular_skips_centres() {
+    let mut rng = Rng::new(0x4a41_4747_4945_5302);
+    let mut evaluator = Evaluator::new();
+    for round in 0..2 {
+        for family in FAMILIES {
+            let n = 260 + rng.below(160) as usize;
+            let points = generate(&mut rng, family, n);
+            let results = every_path(&points, &mut evaluator);
+            for (name, d) in &results[1..] {
+                assert_eq!(*d, results[0].1, "round {round} ({family:?}, n = {n}): {name} against brute");
+            }
+            assert_witness_attains(&set(&points), &results[0].1, &format!("round {round} ({family:?})"));
+        }
+    }
+}
+
 #[test]
 fn every_path_agrees_with_exact_rational_evaluation_on_small_sets() {
     let mut rng = Rng::new(0x4a41_4747_4945_5302);
