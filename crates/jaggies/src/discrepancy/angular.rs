@@ -565,7 +565,7 @@ pub(crate) struct BoundScratch {
 /// pilot in [`sweep_centres`]). Skipping a centre changes nothing, witness included: none of its
 /// lines could have become a contender.
 fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scratch: &mut BoundScratch) -> bool {
-    if !best.has_value() {
+    if best.value() == f64::NEG_INFINITY {
         return false;
     }
     let centre = bound.d.points[bound.i];
@@ -1064,20 +1064,22 @@ mod tests {
         }
     }
 
+    /// The sequential sweep of `set` with every pruning, and without any (every area built, every
+    /// centre swept), and how many centres the first skipped.
+    fn pruned_and_full(set: &SampleSet) -> (Discrepancy, Discrepancy, usize) {
+        let d = distinct(set);
+        let (fractions, weights) = (fractions(d.n), weights_with_partners(&d));
+        let mut scratch = Scratch::default();
+        let pruned = discrepancy_of_distinct(&d, &fractions, &weights, &mut scratch);
+        let mut unpruned = Scratch { no_pruning: true, ..Scratch::default() };
+        let full = discrepancy_of_distinct(&d, &fractions, &weights, &mut unpruned);
+        (pruned, full, scratch.skipped_centres)
+    }
+
     #[test]
     fn pruning_changes_nothing_not_even_the_witness() {
         for seed in 0..300u64 {
-            let set = generated(seed, 1 + (seed as usize * 7) % 120);
-            let d = distinct(&set);
-            let fractions = fractions(d.n);
-            let weights = weights_with_partners(&d);
-            let pruned = discrepancy_of_distinct(&d, &fractions, &weights, &mut Scratch::default());
-            let full = discrepancy_of_distinct(
-                &d,
-                &fractions,
-                &weights,
-                &mut Scratch { no_pruning: true, ..Scratch::default() },
-            );
+            let (pruned, full, _) = pruned_and_full(&generated(seed, 1 + (seed as usize * 7) % 120));
             assert_eq!(pruned, full, "seed {seed}");
         }
     }
@@ -1100,18 +1102,8 @@ mod tests {
     fn skipping_centres_changes_nothing_not_even_the_witness() {
         let mut skipped = 0;
         for seed in 0..24u64 {
-            let set = bounded(seed);
-            let d = distinct(&set);
-            let (fractions, weights) = (fractions(d.n), weights_with_partners(&d));
-            let mut scratch = Scratch::default();
-            let pruned = discrepancy_of_distinct(&d, &fractions, &weights, &mut scratch);
-            skipped += scratch.skipped_centres;
-            let full = discrepancy_of_distinct(
-                &d,
-                &fractions,
-                &weights,
-                &mut Scratch { no_pruning: true, ..Scratch::default() },
-            );
+            let (pruned, full, skipped_here) = pruned_and_full(&bounded(seed));
+            skipped += skipped_here;
             assert_eq!(pruned, full, "seed {seed}");
         }
         // The bound is not vacuous: these sets skip thousands of their centres.

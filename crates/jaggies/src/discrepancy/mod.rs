@@ -446,12 +446,6 @@ impl<'a> Best<'a> {
         self.value
     }
 
-    /// Whether anything has been offered yet (before that, nothing can be pruned).
-    #[inline]
-    pub(crate) fn has_value(&self) -> bool {
-        self.value > f64::NEG_INFINITY
-    }
-
     /// True when a line with these counts cannot come within the margin of the best so far, for
     /// any area in `[area_low, area_high]`: then its area need not be constructed, and skipping it
     /// changes nothing.
