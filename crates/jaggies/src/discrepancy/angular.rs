@@ -57,9 +57,11 @@
 //! no line can come within the margin of the best so far, the centre is skipped. A pilot of every
 //! 32nd centre (`PILOT_STRIDE`) runs first so that the rest start from a best near the maximum; where
 //! the bound keeps failing (lattices, whose every centre reaches it), it backs off. On 4,096 random
-//! points 97% of the centres are skipped, and a skipped centre costs about a fifth of a sweep: one
-//! key per point and `O(F)` for the ranges (docs/benchmarks.md, "Large n"). A skipped centre holds no
-//! contender, so the value and the witness are the same as without it.
+//! points 97% of the centres are skipped, and a skipped centre costs a fraction of a sweep: one
+//! key per point (all keys first, a loop without scattered stores, then the counts, one side at a
+//! time) and `O(F)` for the ranges, tested eight at a time as one union range and one by one only
+//! where the union fails (docs/benchmarks.md, "Large n"). A skipped centre holds no contender, so
+//! the value and the witness are the same as without it.
 //!
 //! *Parallelism.* The per-point sweeps are independent; with enough points they run on the current
 //! rayon pool (`sweep_centres`), each split of the range of centres keeping one running best. The
@@ -532,7 +534,9 @@ impl<'a> CentreBound<'a> {
 /// Buffers of [`centre_cannot_improve`], reused across centres.
 #[derive(Default)]
 pub(crate) struct BoundScratch {
-    histogram: Vec<[u32; 4]>,
+    /// The keys of the centre's other points, in the order of the points.
+    keys: Vec<u32>,
+    histogram: Vec<u32>,
     /// The folded directions `(1 − |t|, t)` of the ranges' ends, for the number of ranges they
     /// were made for (the same for every centre of a set).
     ends_ux: Vec<f64>,
@@ -559,9 +563,11 @@ pub(crate) struct BoundScratch {
 /// `|area − count/n|` is convex in both, so the corners of that box bound every line of the range.
 ///
 /// The areas come four at a time ([`areas_left_of_lines_through_interior`]), first at the ends of
-/// groups of `2^AREA_GROUP_BITS` ranges only, each range then bounded by the Lipschitz bound from
-/// both ends of its group; a group that fails is tried again with the areas at each of its ranges'
-/// ends. A centre is skipped only when every range passes, which needs a best so far (see the
+/// groups of `2^AREA_GROUP_BITS` ranges only. A group is first tested whole, as the union of its
+/// ranges ([`DirectionRanges::union_counts`]) against the area within half its Lipschitz reach of
+/// the mean of its ends; where that fails, each range is bounded by the Lipschitz bound from both
+/// ends of the group; and a group that fails that too is tried again with the areas at each of its
+/// ranges' ends. A centre is skipped only when every range passes, which needs a best so far (see the
 /// pilot in [`sweep_centres`]). Skipping a centre changes nothing, witness included: none of its
 /// lines could have become a contender.
 fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scratch: &mut BoundScratch) -> bool {
@@ -569,8 +575,8 @@ fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scrat
         return false;
     }
     let centre = bound.d.points[bound.i];
-    let BoundScratch { histogram, ends_ux, ends_uy, ends_bits, group_areas, inner_areas } = scratch;
-    let ranges = DirectionRanges::fill(bound, DirectionRanges::bits_for(bound.d.len(), best.value()), histogram);
+    let BoundScratch { keys, histogram, ends_ux, ends_uy, ends_bits, group_areas, inner_areas } = scratch;
+    let ranges = DirectionRanges::fill(bound, DirectionRanges::bits_for(bound.d.len(), best.value()), keys, histogram);
     let (bits, shift) = (ranges.bits, ranges.shift);
     if *ends_bits != bits || ends_ux.is_empty() {
         // Inverse of the pseudo-angle t = dy / (dx + |dy|) on the folded half: (1 − |t|, t), at the
@@ -615,10 +621,24 @@ fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scrat
     };
     let mut running = (0, bound.after_weight);
     let mut counts = [(0, 0); 1 << AREA_GROUP_BITS];
+    // Over a whole group the area is within half the group's Lipschitz reach of the mean of its
+    // ends' areas, and the counts are those of the union of its ranges: one test for the group,
+    // which most groups of most centres pass.
+    let group_reach = slope * group as f64 / 2.0 + slack;
     for g in 0..groups {
         let from = g * group;
-        ranges.counts(from..from + group, &mut running, bound.centre_weight(), &mut counts);
         let (area_from, area_to) = (group_areas[g], group_areas[g + 1]);
+        let at_group = running;
+        let middle = (area_from + area_to) / 2.0;
+        if passes(
+            ranges.union_counts(from..from + group, &mut running, bound.centre_weight()),
+            middle - group_reach,
+            middle + group_reach,
+        ) {
+            continue;
+        }
+        running = at_group;
+        ranges.counts(from..from + group, &mut running, bound.centre_weight(), &mut counts);
         // No short-circuit: the loop has no branch and vectorises.
         let coarse = counts[..group].iter().enumerate().fold(true, |all, (k, &c)| {
             let (ahead, behind) = ((k + 1) as f64, (group - k) as f64);
@@ -651,37 +671,48 @@ fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scrat
 struct DirectionRanges<'h> {
     bits: u32,
     shift: u32,
-    histogram: &'h [[u32; 4]],
+    slots: usize,
+    histogram: &'h [u32],
 }
 
 impl<'h> DirectionRanges<'h> {
     /// Counts the points of the centre into `2^bits` ranges ([`DirectionRanges::bits_for`]).
-    fn fill(bound: &CentreBound, bits: u32, histogram: &'h mut Vec<[u32; 4]>) -> DirectionRanges<'h> {
+    fn fill(bound: &CentreBound, bits: u32, keys: &mut Vec<u32>, histogram: &'h mut Vec<u32>) -> DirectionRanges<'h> {
         let (d, i) = (bound.d, bound.i);
         let centre = d.points[i];
-        let m = d.len();
         let shift = 32 - bits;
+        let slots = (1 << bits) + 1;
         histogram.clear();
-        histogram.resize((1 << bits) + 1, [0; 4]);
+        histogram.resize(4 * slots, 0);
+        // The keys first, then the counts: apart, the key loops have no scattered store and run two
+        // lanes at a time.
+        keys.clear();
+        keys.extend(d.points[..i].iter().map(|&q| pencil_key(centre, q, Sign::Negative)));
+        keys.extend(d.points[i + 1..].iter().map(|&q| pencil_key(centre, q, Sign::Positive)));
         let low_bits = (1u32 << shift) - 1;
-        let unit_weights = d.n as usize == m;
-        let mut add = |j: usize, q: Point, half: Sign, side: usize| {
-            let key = pencil_key(centre, q, half);
+        let unit_weights = d.n as usize == d.len();
+        // One side's counts at a time, each in its own section: a smaller working set for the
+        // scattered increments.
+        let add = |counts: &mut [u32], on_ends: &mut [u32], j: usize, key: u32| {
             let range = (key >> shift) as usize;
             let weight = if unit_weights { 1 } else { bound.weights[j] };
-            histogram[range][side] += weight;
+            counts[range] += weight;
             // Rare for generic points, common for lattices (`t = ±1/2` is a multiple of any range).
             if key & low_bits == 0 {
-                histogram[range][2 + side] += weight;
+                on_ends[range] += weight;
             }
         };
-        for (j, &q) in d.points[..i].iter().enumerate() {
-            add(j, q, Sign::Negative, 0);
+        let (before_keys, after_keys) = keys.split_at(i);
+        let (counts, on_ends) = histogram.split_at_mut(2 * slots);
+        let (before, after) = counts.split_at_mut(slots);
+        let (before_on_ends, after_on_ends) = on_ends.split_at_mut(slots);
+        for (j, &key) in before_keys.iter().enumerate() {
+            add(before, before_on_ends, j, key);
         }
-        for (j, &q) in d.points.iter().enumerate().skip(i + 1) {
-            add(j, q, Sign::Positive, 1);
+        for (j, &key) in after_keys.iter().enumerate() {
+            add(after, after_on_ends, i + 1 + j, key);
         }
-        DirectionRanges { bits, shift, histogram }
+        DirectionRanges { bits, shift, slots, histogram }
     }
 
     /// How many ranges (as bits) for `m` points against a best of `value`: the fewer, the cheaper
@@ -715,13 +746,33 @@ impl<'h> DirectionRanges<'h> {
         out: &mut [(u32, u32)],
     ) {
         let (short, past) = running;
+        let slots = self.slots;
+        let section = |k: usize| &self.histogram[k * slots..(k + 1) * slots];
+        let (before, after, before_on_ends, after_on_ends) = (section(0), section(1), section(2), section(3));
         for (range, slot) in ranges.zip(out) {
-            let [before, after, ..] = self.histogram[range];
+            let (before, after) = (before[range], after[range]);
             *past -= after;
-            let [.., edge_before, edge_after] = self.histogram[range + 1];
+            let (edge_before, edge_after) = (before_on_ends[range + 1], after_on_ends[range + 1]);
             *slot = (*short + *past - edge_after, before + after + edge_before + edge_after + centre_weight);
             *short += before;
         }
+    }
+
+    /// [`DirectionRanges::counts`] of the union of the consecutive ranges `ranges`, as if it were one
+    /// range: `certain` at most, and `certain + uncertain` at least, those of each of them. Leaves
+    /// `running` as `counts` does.
+    fn union_counts(&self, ranges: std::ops::Range<usize>, running: &mut (u32, u32), centre_weight: u32) -> (u32, u32) {
+        let (short, past) = running;
+        let slots = self.slots;
+        let end = ranges.end;
+        let section = |k: usize| &self.histogram[k * slots + ranges.start..k * slots + end];
+        let (inside_before, inside_after) = (section(0).iter().sum::<u32>(), section(1).iter().sum::<u32>());
+        let (edge_before, edge_after) = (self.histogram[2 * slots + end], self.histogram[3 * slots + end]);
+        *past -= inside_after;
+        let union =
+            (*short + *past - edge_after, inside_before + inside_after + edge_before + edge_after + centre_weight);
+        *short += inside_before;
+        union
     }
 }
 
@@ -1183,21 +1234,30 @@ mod tests {
     /// certain + uncertain`, with `left` and `on` counted by `orient2d`. The lattices put many
     /// points' keys on the ranges' ends.
     #[test]
-    fn every_range_bounds_the_counts_of_its_lines() {
+    fn every_range_and_union_of_ranges_bounds_the_counts_of_its_lines() {
         let mut on_an_end = 0;
         for seed in 0..8u64 {
             let set = bounded(seed);
             let d = distinct(&set);
             let weights = weights_with_partners(&d);
             let m = d.len();
-            let mut histogram = Vec::new();
+            let (mut keys, mut histogram) = (Vec::new(), Vec::new());
             for i in (0..m).step_by(3) {
                 let centre = d.points[i];
                 let partners = boundary_partners(centre);
                 let bound = CentreBound::new(&d, &weights, i);
-                let ranges = DirectionRanges::fill(&bound, DirectionRanges::bits_for(m, 1.0 / 64.0), &mut histogram);
+                let ranges =
+                    DirectionRanges::fill(&bound, DirectionRanges::bits_for(m, 1.0 / 64.0), &mut keys, &mut histogram);
                 let mut counts = vec![(0, 0); ranges.len()];
                 ranges.counts(0..ranges.len(), &mut (0, bound.after_weight), bound.centre_weight(), &mut counts);
+                // The unions of aligned groups of 8 and of 32 ranges, as the skipping tests them first.
+                let unions = |size: usize| {
+                    let mut running = (0, bound.after_weight);
+                    (0..ranges.len() / size)
+                        .map(|g| ranges.union_counts(g * size..(g + 1) * size, &mut running, bound.centre_weight()))
+                        .collect::<Vec<_>>()
+                };
+                let (by_8, by_32) = (unions(8), unions(32));
                 let others = d.points.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, &q)| q);
                 for q in others.chain(partners.as_slice().iter().copied()) {
                     let (left, on) = crate::discrepancy::brute::count(&d, centre, q);
@@ -1214,11 +1274,15 @@ mod tests {
                         }
                         held += 1;
                         on_an_end += (from_lo == Ordering::Equal || to_hi == Ordering::Equal) as usize;
-                        let (certain, uncertain) = counts[range as usize];
-                        assert!(
-                            certain <= left && left + on <= certain + uncertain,
-                            "seed {seed}, centre {centre:?}, q {q:?}, range {range}: {certain} + {uncertain} against {left}, {on}"
-                        );
+                        let range = range as usize;
+                        for (what, (certain, uncertain)) in
+                            [("range", counts[range]), ("8 ranges", by_8[range / 8]), ("32 ranges", by_32[range / 32])]
+                        {
+                            assert!(
+                                certain <= left && left + on <= certain + uncertain,
+                                "seed {seed}, centre {centre:?}, q {q:?}, range {range} ({what}): {certain} + {uncertain} against {left}, {on}"
+                            );
+                        }
                     }
                     assert!(held >= 1, "seed {seed}, centre {centre:?}, q {q:?}: in no range near its key");
                 }
