@@ -28,10 +28,11 @@ fn bench(c: &mut Criterion) {
             one_thread.install(|| b.iter(|| angular::discrepancy(s)))
         });
         group.bench_with_input(BenchmarkId::new("topological-sweep", &n), set, |b, s| {
-            b.iter(|| sweep::discrepancy_with_progress(s, &Quiet).unwrap())
+            one_thread.install(|| b.iter(|| sweep::discrepancy_with_progress(s, &Quiet).unwrap()))
         });
         group.bench_with_input(BenchmarkId::new("orientation-per-pair", &n), set, |b, s| {
-            b.iter(|| orientation_floor(black_box(s.points())))
+            // On the same pool thread as the sweeps: the VM's two cores are not always equally fast.
+            one_thread.install(|| b.iter(|| orientation_floor(black_box(s.points()))))
         });
     }
     group.finish();
