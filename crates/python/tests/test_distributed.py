@@ -76,14 +76,20 @@ def test_a_cluster_gives_the_local_result_bit_for_bit(client):
 def test_a_killed_worker_does_not_change_the_result(client):
     from jaggies import distributed as jd
 
-    points = jaggies.sample("random", 12000, seed=12)
+    points = jaggies.sample("random", 16000, seed=12)
     local = jaggies.halfplane(points).to_dict()
     workers = list(client.scheduler_info()["workers"])
 
     killed = []
 
     def kill_one():
-        time.sleep(0.5)
+        # Not after a fixed time (a faster sweep once finished the job first): once the worker to
+        # kill holds a task of the job, which is then certainly in the middle.
+        deadline = time.monotonic() + 60
+        while not client.processing(workers=[workers[0]]).get(workers[0]):
+            if time.monotonic() > deadline:
+                return
+            time.sleep(0.005)
         # The worker process exits at once (the call itself then fails: its worker is gone); its
         # nanny restarts it and the scheduler reruns the tasks it held.
         try:
@@ -96,7 +102,7 @@ def test_a_killed_worker_does_not_change_the_result(client):
     killer.start()
     result = jd.discrepancy(points, client=client, tasks=16)
     killer.join()
-    assert killed and result.seconds > 0.5, f"the job ({result.seconds:.2f} s) outlasted the kill at 0.5 s"
+    assert killed, "the worker never held a task of the job"
     assert without_time(result.to_dict()) == without_time(local)
     # The killed worker came back as a new process, at a new address.
     client.wait_for_workers(2, timeout=60)
@@ -120,7 +126,7 @@ def test_ctrl_c_cancels_the_tasks(client):
 
     from jaggies import distributed as jd
 
-    points = jaggies.sample("random", 40000, seed=13)  # minutes of work on two single-threaded workers
+    points = jaggies.sample("random", 60000, seed=13)  # about 10 s of work on two single-threaded workers
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(1.0, _thread.interrupt_main)
     timer.start()
