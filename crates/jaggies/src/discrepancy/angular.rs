@@ -665,9 +665,10 @@ fn centre_cannot_improve(bound: &CentreBound, lipschitz: f64, best: &Best, scrat
 }
 
 /// [`centre_cannot_improve`]'s direction ranges: the folded directions cut into `2^bits` ranges of
-/// `2^shift` key units each, with the weights of the centre's points by range and side (`[before,
-/// after]`) and of those among them whose key is exactly the range's lower end (`[.., before,
-/// after]`), in `histogram` (one more slot, empty, past the last range).
+/// `2^shift` key units each, with the weights of the centre's points by range and side, and of
+/// those among them whose key is exactly the range's lower end: `histogram` holds four sections of
+/// `slots = 2^bits + 1` (one more slot, empty, past the last range), in the order before, after,
+/// before on an end, after on an end.
 struct DirectionRanges<'h> {
     bits: u32,
     shift: u32,
