@@ -235,7 +235,8 @@ impl Scaling {
              `κ·n²·log₂ n` core-seconds over any number of cores. From the largest random set here (n = {}, {:.1} s on \
              {} threads, {:.0} core-seconds): κ = {:.3e} core-seconds. Memory is `O(n)`: the points, their \
              weights and the count fractions shared (about 28 bytes per point), and per thread two 8-byte \
-             buffers of the order and the counting sort's counts (about 24 bytes per point). The points go to each \
+             buffers of the order and the counting sort's counts and the centre bound's 4-byte keys (about 28 bytes \
+             per point). The points go to each \
              worker once (16 bytes per point); a task's result is a few lines.\n",
             largest.n, largest.seconds_all_threads, self.threads, core_seconds, constant
         );
@@ -264,7 +265,7 @@ impl Scaling {
                 duration(seconds / 2.0),
                 duration(seconds / 64.0),
                 duration(seconds / 1024.0),
-                24.0 * n / 1e6,
+                28.0 * n / 1e6,
                 28.0 * n / 1e6
             );
         }
