@@ -746,16 +746,9 @@ impl<'h> DirectionRanges<'h> {
         centre_weight: u32,
         out: &mut [(u32, u32)],
     ) {
-        let (short, past) = running;
-        let slots = self.slots;
-        let section = |k: usize| &self.histogram[k * slots..(k + 1) * slots];
-        let (before, after, before_on_ends, after_on_ends) = (section(0), section(1), section(2), section(3));
+        // One range is the union of itself: one formula for both.
         for (range, slot) in ranges.zip(out) {
-            let (before, after) = (before[range], after[range]);
-            *past -= after;
-            let (edge_before, edge_after) = (before_on_ends[range + 1], after_on_ends[range + 1]);
-            *slot = (*short + *past - edge_after, before + after + edge_before + edge_after + centre_weight);
-            *short += before;
+            *slot = self.union_counts(range..range + 1, running, centre_weight);
         }
     }
 
