@@ -65,7 +65,9 @@
 //! the rest are swept over a span (about 20 of their 4,095 entries), and a skipped centre costs a
 //! fraction of a sweep: one key per point (all keys first, a loop without scattered stores, then
 //! the counts, one side at a time) and `O(F)` for the ranges, tested eight at a time as one union
-//! range and one by one only where the union fails (docs/benchmarks.md, "Large n"). Neither a
+//! range and one by one only where the union fails (docs/benchmarks.md, "Large n"). The loop of
+//! the union tests is a function of its own, out of line (`next_failing_group`): inlined into the
+//! sweep, it kept its counters on the stack, and the bound took a tenth longer. Neither a
 //! skipped centre nor a skipped direction holds a contender, so the value and the witness are the
 //! same as without them.
 //!
@@ -597,8 +599,9 @@ pub(crate) struct BoundScratch {
 /// reciprocals made once per set), first at the ends of groups of [`GROUP`] ranges only. A group
 /// is first tested whole, as the union of its ranges ([`DirectionRanges::union_counts`]) against
 /// the area within half its Lipschitz reach of the mean of its ends; where that fails, each range
-/// is bounded by the Lipschitz bound from both ends of the group; and a group that fails that too is tried again with the areas at each of its
-/// ranges' ends; the ranges that fail that are the ones to sweep. A centre is skipped only when
+/// is bounded by the Lipschitz bound from both ends of the group; and a group that fails that too
+/// is tried again with the areas at each of its ranges' ends ([`failing_ranges_of_group`]); the
+/// ranges that fail that are the ones to sweep. A centre is skipped only when
 /// every range passes, which needs a best so far (see the pilot in [`sweep_centres`]). Skipping a
 /// centre or a range changes nothing, witness included: none of their lines could have become a
 /// contender.
@@ -627,7 +630,6 @@ fn centre_verdict(bound: &CentreBound, lipschitz: f64, best: &Best, scratch: &mu
         let ends: Vec<usize> = (0..=ranges.len()).step_by(GROUP).collect();
         *group_ends = ends.chunks(4).map(|chunk| four_directions(ends_ux, ends_uy, chunk)).collect();
     }
-    let groups = ranges.len() / GROUP;
     group_areas.resize(4 * group_ends.len(), 0.0);
     for (directions, areas) in group_ends.iter().zip(group_areas.chunks_exact_mut(4)) {
         areas.copy_from_slice(&areas_left_of_lines_through_interior_along(centre, directions).to_array());
@@ -638,61 +640,33 @@ fn centre_verdict(bound: &CentreBound, lipschitz: f64, best: &Best, scratch: &mu
     // whole ranges is linear in their number, up to its constant terms, which `slack` holds).
     let slack = area_reach(0, lipschitz) + 1e-12;
     let slope = area_reach(1 << shift, lipschitz) - area_reach(0, lipschitz);
-    let (threshold, per_point) = (best.threshold(), 1.0 / bound.d.n as f64);
-    // `k/n` as `k · (1/n)`, within an ulp of `fractions[k]`: inside `slack`.
-    let passes = |(certain, uncertain): (u32, u32), low: f64, high: f64| {
-        let (least, most) = (certain as f64 * per_point, (certain + uncertain) as f64 * per_point);
-        (most - low < threshold) & (high - least < threshold)
+    let test = RangeTest {
+        threshold: best.threshold(),
+        per_point: 1.0 / bound.d.n as f64,
+        slope,
+        slack,
+        centre_weight: bound.centre_weight(),
     };
     let mut running = (0, bound.after_weight);
-    let mut counts = [(0, 0); GROUP];
     // The first and the last range whose lines the bound cannot rule out.
     let mut failing: Option<(usize, usize)> = None;
     // Over a whole group the area is within half the group's Lipschitz reach of the mean of its
     // ends' areas, and the counts are those of the union of its ranges: one test for the group,
     // which most groups of most centres pass.
     let group_reach = slope * GROUP as f64 / 2.0 + slack;
-    for g in 0..groups {
-        let from = g * GROUP;
-        let (area_from, area_to) = (group_areas[g], group_areas[g + 1]);
-        let at_group = running;
-        let middle = (area_from + area_to) / 2.0;
-        if passes(
-            ranges.union_counts::<GROUP>(from, &mut running, bound.centre_weight()),
-            middle - group_reach,
-            middle + group_reach,
-        ) {
-            continue;
-        }
-        running = at_group;
-        ranges.counts(from..from + GROUP, &mut running, bound.centre_weight(), &mut counts);
-        // No short-circuit: the loop has no branch and vectorises.
-        let coarse = counts.iter().enumerate().fold(true, |all, (k, &c)| {
-            let (ahead, behind) = ((k + 1) as f64, (GROUP - k) as f64);
-            let high = (area_from + slope * ahead).min(area_to + slope * behind) + slack;
-            let low = (area_from - slope * ahead).max(area_to - slope * behind) - slack;
-            all & passes(c, low, high)
-        });
-        if coarse {
-            continue;
-        }
-        inner_areas[0] = area_from;
-        let inner: [usize; GROUP - 1] = std::array::from_fn(|k| from + 1 + k);
-        for (chunk, areas) in inner.chunks(4).zip(inner_areas[1..GROUP].chunks_mut(4)) {
-            let found = areas_left_of_lines_through_interior_along(centre, &four_directions(ends_ux, ends_uy, chunk));
-            areas.copy_from_slice(&found.to_array()[..areas.len()]);
-        }
-        let reach = slope / 2.0 + slack;
-        for (k, &c) in counts.iter().enumerate() {
-            let end = if k + 1 == GROUP { area_to } else { inner_areas[k + 1] };
-            let middle = (inner_areas[k] + end) / 2.0;
-            if !passes(c, middle - reach, middle + reach) {
-                failing.get_or_insert((from + k, from + k)).1 = from + k;
+    let mut next = 0;
+    while let Some((g, at_group)) = next_failing_group(&ranges, &test, group_areas, group_reach, next, &mut running) {
+        next = g + 1;
+        let group = GroupEnds { from: g * GROUP, at_group, areas: (group_areas[g], group_areas[g + 1]) };
+        if let Some((first, last)) =
+            failing_ranges_of_group(&ranges, &test, &group, centre, ends_ux, ends_uy, inner_areas)
+        {
+            let span = failing.get_or_insert((first, last));
+            span.1 = last;
+            // A span of failing ranges this wide costs about what the whole sweep does.
+            if span.1 - span.0 >= ranges.len() / MAX_SPAN_SHARE {
+                return CentreVerdict::SweepAll;
             }
-        }
-        // A span of failing ranges this wide costs about what the whole sweep does.
-        if failing.is_some_and(|(first, last)| last - first >= ranges.len() / MAX_SPAN_SHARE) {
-            return CentreVerdict::SweepAll;
         }
     }
     match failing {
@@ -701,6 +675,112 @@ fn centre_verdict(bound: &CentreBound, lipschitz: f64, best: &Best, scratch: &mu
             CentreVerdict::SweepKeys { low: (first as u64) << shift, high: (last as u64 + 1) << shift }
         }
     }
+}
+
+/// The constants of [`centre_verdict`]'s tests for one centre.
+struct RangeTest {
+    /// [`Best::threshold`] of the best so far.
+    threshold: f64,
+    /// `1/n`.
+    per_point: f64,
+    /// The area moves by at most `slope` per range of the way, and `slack` more in all.
+    slope: f64,
+    slack: f64,
+    centre_weight: u32,
+}
+
+impl RangeTest {
+    /// Whether no line with counts in `(certain, uncertain)` and area in `low..=high` can come
+    /// within the margin of the best. `k/n` as `k · (1/n)`, within an ulp of `fractions[k]`: inside
+    /// `slack`.
+    #[inline]
+    fn passes(&self, (certain, uncertain): (u32, u32), low: f64, high: f64) -> bool {
+        let (least, most) = (certain as f64 * self.per_point, (certain + uncertain) as f64 * self.per_point);
+        (most - low < self.threshold) & (high - least < self.threshold)
+    }
+}
+
+/// From group `from` on, the first group of [`GROUP`] ranges whose union fails the test (its lines'
+/// counts are those of the union of its ranges, their area within `reach` of the mean of the areas
+/// at its ends, `areas[g]` and `areas[g + 1]`), with `running` at its start; `running` is left past
+/// it (past every group when none fails). Out of line, so that this loop, where the bound spends
+/// most of its time, has the registers to itself.
+#[inline(never)]
+fn next_failing_group(
+    ranges: &DirectionRanges,
+    test: &RangeTest,
+    areas: &[f64],
+    reach: f64,
+    from: usize,
+    running: &mut (u32, u32),
+) -> Option<(usize, (u32, u32))> {
+    let groups = ranges.len() / GROUP;
+    // A local copy, kept in registers.
+    let mut counts = *running;
+    for (g, ends) in areas[..=groups].windows(2).enumerate().skip(from) {
+        let at_group = counts;
+        let middle = (ends[0] + ends[1]) / 2.0;
+        let union = ranges.union_counts::<GROUP>(g * GROUP, &mut counts, test.centre_weight);
+        if !test.passes(union, middle - reach, middle + reach) {
+            *running = counts;
+            return Some((g, at_group));
+        }
+    }
+    *running = counts;
+    None
+}
+
+/// A group of [`GROUP`] ranges from range `from` whose union failed the test: the running counts at
+/// its start and the areas at its two ends.
+struct GroupEnds {
+    from: usize,
+    at_group: (u32, u32),
+    areas: (f64, f64),
+}
+
+/// The first and the last range of `group` whose lines the bound cannot rule out, if any: each range
+/// by the Lipschitz bound from both ends of the group, then, where that fails, from the areas at
+/// each range's own ends. About one group in eight at 4,096 random points: apart from
+/// [`next_failing_group`], whose loop stays small.
+fn failing_ranges_of_group(
+    ranges: &DirectionRanges,
+    test: &RangeTest,
+    group: &GroupEnds,
+    centre: Point,
+    ends_ux: &[f64],
+    ends_uy: &[f64],
+    inner_areas: &mut [f64; GROUP],
+) -> Option<(usize, usize)> {
+    let (from, (area_from, area_to), slope, slack) = (group.from, group.areas, test.slope, test.slack);
+    let mut running = group.at_group;
+    let mut counts = [(0, 0); GROUP];
+    ranges.counts(from..from + GROUP, &mut running, test.centre_weight, &mut counts);
+    // No short-circuit: the loop has no branch and vectorises.
+    let coarse = counts.iter().enumerate().fold(true, |all, (k, &c)| {
+        let (ahead, behind) = ((k + 1) as f64, (GROUP - k) as f64);
+        let high = (area_from + slope * ahead).min(area_to + slope * behind) + slack;
+        let low = (area_from - slope * ahead).max(area_to - slope * behind) - slack;
+        all & test.passes(c, low, high)
+    });
+    if coarse {
+        return None;
+    }
+    inner_areas[0] = area_from;
+    let inner: [usize; GROUP - 1] = std::array::from_fn(|k| from + 1 + k);
+    for (chunk, areas) in inner.chunks(4).zip(inner_areas[1..GROUP].chunks_mut(4)) {
+        let found = areas_left_of_lines_through_interior_along(centre, &four_directions(ends_ux, ends_uy, chunk));
+        areas.copy_from_slice(&found.to_array()[..areas.len()]);
+    }
+    let reach = slope / 2.0 + slack;
+    let mut failing: Option<(usize, usize)> = None;
+    for (k, &c) in counts.iter().enumerate() {
+        let end = if k + 1 == GROUP { area_to } else { inner_areas[k + 1] };
+        let middle = (inner_areas[k] + end) / 2.0;
+        if !test.passes(c, middle - reach, middle + reach) {
+            failing.get_or_insert((from + k, from + k)).1 = from + k;
+        }
+    }
+    failing
 }
 
 /// What [`centre_verdict`] found out about a centre's lines.
@@ -736,8 +816,10 @@ fn four_directions(ends_ux: &[f64], ends_uy: &[f64], ends: &[usize]) -> FourDire
 struct DirectionRanges<'h> {
     bits: u32,
     shift: u32,
-    slots: usize,
-    histogram: &'h [u32],
+    /// The four sections, each of `slots` weights.
+    sections: [&'h [u32]; 4],
+    /// Whether any weight is on a range's end: the on-end sections are all zero otherwise.
+    on_ends_written: bool,
 }
 
 impl<'h> DirectionRanges<'h> {
@@ -787,7 +869,15 @@ impl<'h> DirectionRanges<'h> {
         for (j, &key) in after_keys.iter().enumerate() {
             add(after, after_on_ends, i + 1 + j, key);
         }
-        DirectionRanges { bits, shift, slots, histogram }
+        let (counts, on_ends) = histogram.split_at(2 * slots);
+        let (before, after) = counts.split_at(slots);
+        let (before_on_ends, after_on_ends) = on_ends.split_at(slots);
+        DirectionRanges {
+            bits,
+            shift,
+            sections: [before, after, before_on_ends, after_on_ends],
+            on_ends_written: *on_ends_written,
+        }
     }
 
     /// How many ranges (as bits) for `m` points against a best of `value`: the fewer, the cheaper
@@ -836,14 +926,12 @@ impl<'h> DirectionRanges<'h> {
         centre_weight: u32,
     ) -> (u32, u32) {
         let (short, past) = running;
-        let slots = self.slots;
         let end = start + RANGES;
         // Of a length known to the compiler: the sums unroll.
-        let section = |k: usize| -> &[u32; RANGES] {
-            self.histogram[k * slots + start..k * slots + end].try_into().expect("RANGES ranges")
-        };
+        let section = |k: usize| -> &[u32; RANGES] { self.sections[k][start..end].try_into().expect("RANGES ranges") };
         let (inside_before, inside_after) = (section(0).iter().sum::<u32>(), section(1).iter().sum::<u32>());
-        let (edge_before, edge_after) = (self.histogram[2 * slots + end], self.histogram[3 * slots + end]);
+        let (edge_before, edge_after) =
+            if self.on_ends_written { (self.sections[2][end], self.sections[3][end]) } else { (0, 0) };
         *past -= inside_after;
         let union =
             (*short + *past - edge_after, inside_before + inside_after + edge_before + edge_after + centre_weight);
