@@ -585,9 +585,9 @@ pub(crate) struct BoundScratch {
 /// a span of directions (only its entries are swept: [`keep_span`]), or too many to tell.
 ///
 /// The folded directions are cut into `F` ranges of equal key width (`F` about `32/D` for the
-/// best so far `D`, at most half the points: [`DirectionRanges::bits_for`]), and the points are
-/// counted by range and by side of the centre, unsorted: one pass that computes each point's key
-/// and adds its weight ([`DirectionRanges::fill`]). A line whose
+/// best so far `D`, at most about twice the points: [`DirectionRanges::bits_for`]), and the points
+/// are counted by range and by side of the centre, unsorted: one pass that computes each point's
+/// key and adds its weight ([`DirectionRanges::fill`]). A line whose
 /// direction lies in a closed range has, strictly left of it, every point after the centre whose
 /// direction is certainly past the range and every point before it whose direction is certainly
 /// short of it; the points of the range itself may be left, on or right; the centre is on it
@@ -881,13 +881,16 @@ impl<'h> DirectionRanges<'h> {
     }
 
     /// How many ranges (as bits) for `m` points against a best of `value`: the fewer, the cheaper
-    /// the checks, and the looser the area bound, whose slack per range is about `π/F` times the
-    /// area's Lipschitz constant and must stay well below `value`. So `F ≈ RANGES_PER_INVERSE_VALUE
-    /// / value`, at most about half the points (two points per range: the counts' slack), from 16
-    /// to 2^20.
+    /// the tests, and the looser both parts of the bound. The area's slack per range is about `π/F`
+    /// times its Lipschitz constant, and the counts' slack is the weight of the range itself, about
+    /// `1/F` of the points: both shrink like `1/F` against `value`. So `F` is
+    /// `RANGES_PER_INVERSE_VALUE / value` to the nearest power of two, at most about twice the
+    /// points (past that the tests cost more than the keys), from 16 to 2^20. Low-discrepancy sets,
+    /// whose `value` is small, get more ranges than points: capped at half the points, as before
+    /// stop 26, they took 1.5–2.3 times as long (docs/benchmarks.md, "Ranges for the value").
     fn bits_for(m: usize, value: f64) -> u32 {
-        let for_points = (usize::BITS - (m - 1).leading_zeros()).saturating_sub(1);
-        let for_value = (RANGES_PER_INVERSE_VALUE / value).log2().ceil().clamp(0.0, 32.0) as u32;
+        let for_points = usize::BITS - (m - 1).leading_zeros() + 1;
+        let for_value = (RANGES_PER_INVERSE_VALUE / value).log2().round().clamp(0.0, 32.0) as u32;
         for_points.min(for_value).clamp(4, 20)
     }
 
@@ -1294,6 +1297,7 @@ mod tests {
     use super::*;
     use crate::discrepancy::CONTENDER_MARGIN;
     use crate::predicates::{is_after, sign_of_sum_of_products};
+    use crate::sampling::{generate, Kind};
 
     fn generated(seed: u64, n: usize) -> SampleSet {
         // Lattices and random points, with duplicates.
@@ -1438,9 +1442,12 @@ mod tests {
     /// most random centres must be skipped: the bound is not vacuous.
     #[test]
     fn the_centre_bound_keeps_every_line_that_could_come_near_the_best() {
-        let (mut skippable, mut interior, mut spans) = (0, 0, 0);
-        for seed in 0..8u64 {
-            let set = bounded(seed);
+        let (mut skippable, mut interior, mut spans, mut more_ranges_than_points) = (0, 0, 0, 0);
+        // Random sets and lattices, and low-discrepancy sets, whose small values get more ranges
+        // than points.
+        let low_discrepancy = [(Kind::Sobol, 300), (Kind::Cmj, 400)].map(|(kind, n)| generate(kind, n, 1).unwrap());
+        let sets = (0..8u64).map(bounded).chain(low_discrepancy);
+        for (seed, set) in sets.enumerate() {
             let d = distinct(&set);
             let (fractions, weights) = (fractions(d.n), weights_with_partners(&d));
             let m = d.len();
@@ -1467,6 +1474,9 @@ mod tests {
                     lines.push((b, left, on));
                 }
                 let (value, ..) = own.into_parts();
+                if seed >= 8 {
+                    more_ranges_than_points += (DirectionRanges::bits_for(m, value) > m.ilog2()) as usize;
+                }
                 let bound = CentreBound::new(&d, &weights, i);
                 for factor in [1.0, 0.97, 1.3] {
                     let best = Best::from_parts(&fractions, factor * value + CONTENDER_MARGIN, 0, Vec::new());
@@ -1499,6 +1509,7 @@ mod tests {
         }
         assert!(4 * skippable > interior, "{skippable} of {interior} interior centres skippable at 1.3 × their value");
         assert!(spans > 100, "only {spans} verdicts cut a centre down to a span");
+        assert!(more_ranges_than_points > 100, "only {more_ranges_than_points} centres with more ranges than points");
     }
 
     /// Whether the folded direction of `q` from `centre` is at most (`Less`), at (`Equal`) or past
