@@ -67,7 +67,7 @@
 //! the counts, one side at a time) and `O(F)` for the ranges, tested eight at a time as one union
 //! range and one by one only where the union fails (docs/benchmarks.md, "Large n"). The loop of
 //! the union tests is a function of its own, out of line (`next_failing_group`): inlined into the
-//! sweep, it kept its counters on the stack, and the bound took a tenth longer. Neither a
+//! sweep, it kept its counters on the stack, and 4,096 random points took 5% longer. Neither a
 //! skipped centre nor a skipped direction holds a contender, so the value and the witness are the
 //! same as without them.
 //!
