@@ -884,11 +884,13 @@ impl<'h> DirectionRanges<'h> {
     /// the tests, and the looser both parts of the bound. The area's slack per range is about `π/F`
     /// times its Lipschitz constant, and the counts' slack is the weight of the range itself, about
     /// `1/F` of the points: both shrink like `1/F` against `value`. So `F` is
-    /// `RANGES_PER_INVERSE_VALUE / value` to the nearest power of two, at most about twice the
-    /// points (past that the tests cost more than the keys), from 16 to 2^20. Low-discrepancy sets,
-    /// whose `value` is small, get more ranges than points: capped at half the points, as before
-    /// stop 26, they took 1.5–2.3 times as long (docs/benchmarks.md, "Ranges for the value").
+    /// `RANGES_PER_INVERSE_VALUE / value` to the nearest power of two, from 16 to 2^20, and at most
+    /// `2^(⌈log₂ m⌉ + 1)`, two to four times the points, so that the histogram stays `O(m)`.
+    /// Low-discrepancy sets, whose `value` is small, get more ranges than points: capped at half
+    /// the points, as before stop 26, they took 1.5–2.3 times as long (docs/benchmarks.md, "Ranges
+    /// for the value").
     fn bits_for(m: usize, value: f64) -> u32 {
+        // ⌈log₂ m⌉ + 1.
         let for_points = usize::BITS - (m - 1).leading_zeros() + 1;
         let for_value = (RANGES_PER_INVERSE_VALUE / value).log2().round().clamp(0.0, 32.0) as u32;
         for_points.min(for_value).clamp(4, 20)
