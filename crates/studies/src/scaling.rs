@@ -237,7 +237,7 @@ impl Scaling {
              weights and the count fractions shared (about 28 bytes per point), and per thread two 8-byte \
              buffers of the order and the counting sort's counts and the centre bound's 4-byte keys (about 28 bytes \
              per point), and the bound's counts by direction range (16 bytes per range; about `32/D` ranges, at most \
-             twice the points: under a megabyte for random points at 10⁶, up to 16 MB for low-discrepancy sets). The \
+             two to four times the points: under a megabyte for random points at 10⁶, up to 16 MB for low-discrepancy sets). The \
              points go to each \
              worker once (16 bytes per point); a task's result is a few lines.\n",
             largest.n, largest.seconds_all_threads, self.threads, core_seconds, constant

@@ -585,10 +585,9 @@ pub(crate) struct BoundScratch {
 /// a span of directions (only its entries are swept: [`keep_span`]), or too many to tell.
 ///
 /// The folded directions are cut into `F` ranges of equal key width (`F` about `32/D` for the
-/// best so far `D`, at most about twice the points: [`DirectionRanges::bits_for`]), and the points
-/// are counted by range and by side of the centre, unsorted: one pass that computes each point's
-/// key and adds its weight ([`DirectionRanges::fill`]). A line whose
-/// direction lies in a closed range has, strictly left of it, every point after the centre whose
+/// best so far `D`, at most two to four times the points: [`DirectionRanges::bits_for`]), and the
+/// points are counted by range and by side of the centre, unsorted: one pass that computes each
+/// point's key and adds its weight ([`DirectionRanges::fill`]). A line whose direction lies in a closed range has, strictly left of it, every point after the centre whose
 /// direction is certainly past the range and every point before it whose direction is certainly
 /// short of it; the points of the range itself may be left, on or right; the centre is on it
 /// ([`DirectionRanges::counts`]). Its area is within the areas at the range's two ends (exact
