@@ -587,9 +587,10 @@ pub(crate) struct BoundScratch {
 /// The folded directions are cut into `F` ranges of equal key width (`F` about `32/D` for the
 /// best so far `D`, at most two to four times the points: [`DirectionRanges::bits_for`]), and the
 /// points are counted by range and by side of the centre, unsorted: one pass that computes each
-/// point's key and adds its weight ([`DirectionRanges::fill`]). A line whose direction lies in a closed range has, strictly left of it, every point after the centre whose
-/// direction is certainly past the range and every point before it whose direction is certainly
-/// short of it; the points of the range itself may be left, on or right; the centre is on it
+/// point's key and adds its weight ([`DirectionRanges::fill`]). A line whose direction lies in a
+/// closed range has, strictly left of it, every point after the centre whose direction is
+/// certainly past the range and every point before it whose direction is certainly short of it;
+/// the points of the range itself may be left, on or right; the centre is on it
 /// ([`DirectionRanges::counts`]). Its area is within the areas at the range's two ends (exact
 /// directions: whole numbers of key units) and the Lipschitz bound [`area_reach`] in between.
 /// `|area − count/n|` is convex in both, so the corners of that box bound every line of the range.
