@@ -125,6 +125,8 @@ pub(crate) struct Scratch {
     partial_sweeps: usize,
     /// The contenders' allocation, kept between evaluations.
     contenders: Vec<Contender>,
+    /// [`Pencil::sort_exactly`]'s comparisons of the run being swept.
+    same_direction: Vec<bool>,
 }
 
 /// A line through the centre to evaluate: the entry of one point on it (the representative: a
@@ -303,22 +305,38 @@ impl Pencil<'_> {
     }
 
     /// Sorts an uncertain run exactly: insertion sort (one comparison per entry plus one per
-    /// inversion), or a merge sort when inversions are many.
-    fn sort_exactly(&self, run: &mut [u64]) {
+    /// inversion), or a merge sort when inversions are many. Returns whether the insertion sort
+    /// moved nothing; then `same_direction[k]` says whether `run[k]` is in exactly the direction of
+    /// `run[k − 1]` (the sort's own comparisons, which the sweep's groups reuse: on a lattice most
+    /// runs are collinear groups, already in order, and each exact comparison is then made once).
+    fn sort_exactly(&self, run: &mut [u64], same_direction: &mut Vec<bool>) -> bool {
+        same_direction.clear();
+        same_direction.push(false);
         let budget = 4 * run.len() + 32;
         let mut repairs = 0;
         for k in 1..run.len() {
             let mut j = k;
-            while j > 0 && self.cmp_exact(run[j], run[j - 1]) == Ordering::Less {
+            loop {
+                let order = self.cmp_exact(run[j], run[j - 1]);
+                if order != Ordering::Less {
+                    if j == k {
+                        same_direction.push(order == Ordering::Equal);
+                    }
+                    break;
+                }
                 run.swap(j, j - 1);
                 j -= 1;
                 repairs += 1;
+                if j == 0 {
+                    break;
+                }
             }
             if repairs > budget {
                 run.sort_by(|&a, &b| self.cmp_exact(a, b));
-                return;
+                return false;
             }
         }
+        repairs == 0
     }
 }
 
@@ -477,13 +495,36 @@ fn certainly_before(a: u64, b: u64) -> bool {
 /// in order by their keys whatever their order inside a run, and after the sort the last entry's key
 /// is still at most the largest of the run, so the pair across the run's end stays certain. Runs are
 /// rare for generic points (and are the collinear groups of lattices).
-fn sort_uncertain_run(pencil: &Pencil, order: &mut [u64], start: usize) -> usize {
+fn sort_uncertain_run(pencil: &Pencil, order: &mut [u64], start: usize, same_direction: &mut Vec<bool>) -> ExactRun {
     let mut end = start + 2;
     while end < order.len() && !certainly_before(order[end - 1], order[end]) {
         end += 1;
     }
-    pencil.sort_exactly(&mut order[start..end]);
-    end
+    let compared = pencil.sort_exactly(&mut order[start..end], same_direction);
+    ExactRun { start, end, compared }
+}
+
+/// An uncertain run of the order after [`sort_uncertain_run`]: `start..end`, and whether the sort's
+/// comparisons of each entry with the one before it were kept (see [`Pencil::sort_exactly`]).
+#[derive(Clone, Copy, Default)]
+struct ExactRun {
+    start: usize,
+    end: usize,
+    compared: bool,
+}
+
+impl ExactRun {
+    /// Whether the entry at `e` (inside the sorted run, after its start) is in a later direction
+    /// than the one before it: from the sort's comparison when it was kept, exactly otherwise.
+    #[inline]
+    fn later_than_previous(&self, pencil: &Pencil, order: &[u64], same_direction: &[bool], e: usize) -> bool {
+        debug_assert!(self.start < e && e < self.end);
+        if self.compared {
+            !same_direction[e - self.start]
+        } else {
+            pencil.cmp_exact(order[e - 1], order[e]) == Ordering::Less
+        }
+    }
 }
 
 /// How far the area left of a line through an interior centre can move while the line turns from
@@ -824,6 +865,10 @@ struct DirectionRanges<'h> {
 
 impl<'h> DirectionRanges<'h> {
     /// Counts the points of the centre into `2^bits` ranges ([`DirectionRanges::bits_for`]).
+    ///
+    /// Out of line, so that the code of its two loops, most of the bound's time, does not depend on
+    /// the sweep's: inlined, a change to the sweep's first pass made them 5% slower.
+    #[inline(never)]
     fn fill(bound: &CentreBound, bits: u32, keys: &mut Vec<u32>, scratch: &'h mut Histogram) -> DirectionRanges<'h> {
         let (d, i) = (bound.d, bound.i);
         let centre = d.points[i];
@@ -1096,6 +1141,7 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
         bound_backoff,
         skipped_centres,
         partial_sweeps,
+        same_direction,
         ..
     } = scratch;
 
@@ -1153,9 +1199,10 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     //
     // The key-sorted order is made exact as the pass goes: where consecutive keys certify the
     // order, a group ends; where they do not, the uncertain run starting there is sorted exactly
-    // (once: `exact_until`) and group ends inside it are decided by the exact comparator.
+    // (once: `run`) and group ends inside it are decided by the exact comparator, whose results
+    // the sort keeps where it moved nothing.
     let len = order.len();
-    let mut exact_until = 0;
+    let mut run = ExactRun::default();
     let mut k = 0;
     while k < len {
         let chunk_end = (k + CHUNK).min(len);
@@ -1180,8 +1227,8 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
             }
             // A group of several entries (collinear points, or partners on a sample line), or of
             // one whose key is close to the next; it may run past the chunk's end, only a hint.
-            if k >= exact_until {
-                exact_until = sort_uncertain_run(&pencil, order, k);
+            if k >= run.end {
+                run = sort_uncertain_run(&pencil, order, k, same_direction);
             }
             let entry = order[k];
             let (mut after, mut before) = (0u32, 0u32);
@@ -1199,7 +1246,9 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
                     representative = entry;
                 }
                 e += 1;
-                if e == len || certainly_before(entry, order[e]) || pencil.cmp_exact(entry, order[e]) == Ordering::Less
+                if e == len
+                    || certainly_before(entry, order[e])
+                    || run.later_than_previous(&pencil, order, same_direction, e)
                 {
                     break;
                 }
