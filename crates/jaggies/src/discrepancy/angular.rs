@@ -29,8 +29,9 @@
 //! run (rare for generic points; the collinear groups of lattices) is sorted with the exact
 //! comparator [`cmp_pencil_direction`] (an insertion sort, or a merge sort past a budget, so the worst
 //! case stays `O(m log m)`) when the sweep reaches it, and the sweep decides adjacent pairs by the
-//! keys where they are two units apart and exactly otherwise. No decision depends on an unchecked
-//! float.
+//! keys where they are two units apart and exactly otherwise (with the insertion sort's own
+//! comparisons where it moved nothing: `ExactRun`, so that a lattice's collinear groups, already
+//! in order, are compared once). No decision depends on an unchecked float.
 //!
 //! *Passes.* Per centre: the keys (one loop per half, no scattered store, so they vectorise), the
 //! bucket counts, the sort, then pass 1 (groups and counts, branch-free for single points) and
