@@ -316,21 +316,16 @@ impl Pencil<'_> {
         let budget = 4 * run.len() + 32;
         let mut repairs = 0;
         for k in 1..run.len() {
+            // The comparison with the entry before is the one the groups reuse; it is the
+            // insertion sort's first, so none is made twice.
+            let mut order = self.cmp_exact(run[k], run[k - 1]);
+            same_direction.push(order == Ordering::Equal);
             let mut j = k;
-            loop {
-                let order = self.cmp_exact(run[j], run[j - 1]);
-                if order != Ordering::Less {
-                    if j == k {
-                        same_direction.push(order == Ordering::Equal);
-                    }
-                    break;
-                }
+            while order == Ordering::Less {
                 run.swap(j, j - 1);
                 j -= 1;
                 repairs += 1;
-                if j == 0 {
-                    break;
-                }
+                order = if j > 0 { self.cmp_exact(run[j], run[j - 1]) } else { Ordering::Equal };
             }
             if repairs > budget {
                 run.sort_by(|&a, &b| self.cmp_exact(a, b));
@@ -1498,7 +1493,8 @@ mod tests {
         // Random sets and lattices, and low-discrepancy sets, whose small values get more ranges
         // than points.
         let low_discrepancy = [(Kind::Sobol, 300), (Kind::Cmj, 400)].map(|(kind, n)| generate(kind, n, 1).unwrap());
-        let sets = (0..8u64).map(bounded).chain(low_discrepancy);
+        let random_and_lattices = 8;
+        let sets = (0..random_and_lattices as u64).map(bounded).chain(low_discrepancy);
         for (seed, set) in sets.enumerate() {
             let d = distinct(&set);
             let (fractions, weights) = (fractions(d.n), weights_with_partners(&d));
@@ -1526,7 +1522,7 @@ mod tests {
                     lines.push((b, left, on));
                 }
                 let (value, ..) = own.into_parts();
-                if seed >= 8 {
+                if seed >= random_and_lattices {
                     more_ranges_than_points += (DirectionRanges::bits_for(m, value) > m.ilog2()) as usize;
                 }
                 let bound = CentreBound::new(&d, &weights, i);
