@@ -1,6 +1,7 @@
 //! The atlas: every entry of the repository's `atlas/` re-verified exactly by `jaggies atlas check`
 //! (so a wrong entry cannot land), a hand-edited entry caught, `jaggies best` the same as the files,
-//! and `atlas build` only ever lowering an entry.
+//! `atlas build` only ever lowering an entry, and the committed pages (docs/atlas.md, the demo's
+//! copy) showing the entries as they are.
 
 mod common;
 
@@ -385,4 +386,57 @@ fn the_documented_progressive_sequence_is_what_its_header_claims() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/progressive.txt");
     let text = std::fs::read_to_string(&path).unwrap();
     assert_prefixes_recount(&text, "docs/progressive.txt");
+}
+
+/// `printed`, a number as the pages print it (a few significant digits), is `value` rounded: it is
+/// within half a unit of its last digit.
+fn assert_printed(printed: &str, value: f64, context: &str) {
+    let number: f64 = printed.parse().unwrap_or_else(|_| panic!("{context}: {printed:?} is not a number"));
+    let digits = printed.trim_start_matches(['0', '.']).chars().filter(char::is_ascii_digit).count() as i32;
+    let unit = 10f64.powi(number.log10().floor() as i32 - digits + 1);
+    assert!((number - value).abs() <= 0.5 * unit * (1.0 + 1e-9), "{context}: {printed} printed for {value}");
+}
+
+/// The cells of the markdown table rows of `page` whose first cell is `first` (any, for `None`).
+fn rows<'a>(page: &'a str, first: Option<&str>) -> Vec<Vec<&'a str>> {
+    page.lines()
+        .filter(|l| l.starts_with("| "))
+        .map(|l| l.trim_matches('|').split('|').map(str::trim).collect::<Vec<_>>())
+        .filter(|cells| first.is_none_or(|f| cells[0] == f))
+        .collect()
+}
+
+fn entry_value(n: usize) -> f64 {
+    let entry = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+    header(&entry, "value").parse().unwrap()
+}
+
+#[test]
+fn the_committed_pages_show_the_atlas_as_it_is() {
+    // docs/atlas.md: each size's value and c = D·n^(3/4), against the entry's header.
+    let page = std::fs::read_to_string(repository_atlas().join("../docs/atlas.md")).unwrap();
+    let table: Vec<Vec<&str>> =
+        rows(&page, None).into_iter().filter(|cells| cells[0].parse::<usize>().is_ok()).collect();
+    assert_eq!(table.len(), SIZES.len(), "docs/atlas.md: one row per size");
+    for cells in table {
+        let n: usize = cells[0].parse().unwrap();
+        let value = entry_value(n);
+        assert_printed(cells[1], value, &format!("docs/atlas.md, n = {n}"));
+        assert_printed(cells[2], value * (n as f64).powf(0.75), &format!("docs/atlas.md, c at n = {n}"));
+    }
+    // docs/demo/report.md: the atlas's 16-point set, and the mean over its pool, in every scene.
+    let report = std::fs::read_to_string(repository_atlas().join("../docs/demo/report.md")).unwrap();
+    let pool: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repository_atlas().join("pools/halfplane/n016.json")).unwrap())
+            .unwrap();
+    let members = pool["members"].as_array().unwrap();
+    let pool_mean = members.iter().map(|m| m["value"].as_f64().unwrap()).sum::<f64>() / members.len() as f64;
+    let (sets, pools) = (rows(&report, Some("atlas (n = 16)")), rows(&report, Some("atlas (n = 16), pool per pixel")));
+    assert!(!sets.is_empty() && sets.len() == pools.len(), "docs/demo/report.md: the atlas's rows");
+    for cells in sets {
+        assert_printed(cells[1], entry_value(16), "docs/demo/report.md, the atlas's set");
+    }
+    for cells in pools {
+        assert_printed(cells[1], pool_mean, "docs/demo/report.md, the atlas's pool");
+    }
 }
