@@ -406,6 +406,7 @@ fn rows<'a>(page: &'a str, first: Option<&str>) -> Vec<Vec<&'a str>> {
         .collect()
 }
 
+/// The value in the header of the half-plane entry of `n` points.
 fn entry_value(n: usize) -> f64 {
     let entry = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
     header(&entry, "value").parse().unwrap()
