@@ -104,10 +104,10 @@ fn the_atlas_in_the_binary_is_the_repository_atlas() {
 
 #[test]
 fn an_entrys_command_reproduces_it_byte_for_byte() {
-    // The refined symmetric annealing (3), the refined plain annealing (5), a grid entry made
+    // The refined symmetric annealing (3), the refined plain annealing (8), a grid entry made
     // without the refinement (4), and an entry of each other measure: each header's command, run
     // into an empty atlas, writes the same file.
-    for (measure, n) in [("halfplane", 3), ("halfplane", 4), ("halfplane", 5), ("star", 3), ("random-edge", 6)] {
+    for (measure, n) in [("halfplane", 3), ("halfplane", 4), ("halfplane", 8), ("star", 3), ("random-edge", 6)] {
         let name = format!("{measure}/n{n:03}.txt");
         let entry = std::fs::read_to_string(repository_atlas().join(&name)).unwrap();
         let command = header(&entry, "command");
