@@ -12,6 +12,11 @@ fn repository_atlas() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../atlas")
 }
 
+/// The repository's entry `name` (`halfplane/n016.txt`).
+fn entry_text(name: &str) -> String {
+    std::fs::read_to_string(repository_atlas().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
 fn text(o: &std::process::Output) -> (String, String) {
     (String::from_utf8(o.stdout.clone()).unwrap(), String::from_utf8(o.stderr.clone()).unwrap())
 }
@@ -45,7 +50,7 @@ fn every_entry_of_the_repository_atlas_is_exactly_what_it_claims() {
 
 #[test]
 fn a_hand_edited_entry_fails_the_check_naming_the_file() {
-    let original = std::fs::read_to_string(repository_atlas().join("halfplane/n016.txt")).unwrap();
+    let original = entry_text("halfplane/n016.txt");
     let value = header(&original, "value");
     let exact = header(&original, "exact");
     let lowered = format!("{}", value.parse::<f64>().unwrap() * 0.9);
@@ -93,7 +98,7 @@ fn best_piped_into_discrepancy_prints_the_atlas_value() {
 #[test]
 fn the_atlas_in_the_binary_is_the_repository_atlas() {
     for n in SIZES {
-        let file = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+        let file = entry_text(&format!("halfplane/n{n:03}.txt"));
         let o = jaggies(&["best", "-n", &n.to_string()], "");
         assert_eq!(text(&o).0, file, "n = {n}: rebuild after changing the atlas");
     }
@@ -109,7 +114,7 @@ fn an_entrys_command_reproduces_it_byte_for_byte() {
     // into an empty atlas, writes the same file.
     for (measure, n) in [("halfplane", 3), ("halfplane", 4), ("halfplane", 8), ("star", 3), ("random-edge", 6)] {
         let name = format!("{measure}/n{n:03}.txt");
-        let entry = std::fs::read_to_string(repository_atlas().join(&name)).unwrap();
+        let entry = entry_text(&name);
         let command = header(&entry, "command");
         let arguments: Vec<&str> = command.strip_prefix("jaggies ").expect("a jaggies command").split(' ').collect();
         let dir = temporary_atlas(&format!("reproduce-{measure}-{n}"));
@@ -192,7 +197,7 @@ fn render_with_the_atlas_pattern_uses_the_entry() {
         );
         assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
         let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-        let entry = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n0{n}.txt"))).unwrap();
+        let entry = entry_text(&format!("halfplane/n0{n}.txt"));
         assert_eq!(json["discrepancy"].as_f64().unwrap().to_string(), header(&entry, "value"), "n = {n}");
     }
     let o = jaggies(
@@ -212,7 +217,7 @@ fn the_json_export_is_the_atlas_exactly() {
     assert_eq!(entries.len(), SIZES.len());
     for e in entries {
         let n = e["n"].as_u64().unwrap();
-        let file = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+        let file = entry_text(&format!("halfplane/n{n:03}.txt"));
         assert_eq!(e["exact"], header(&file, "exact"));
         let points: Vec<String> = e["points"]
             .as_array()
@@ -256,7 +261,7 @@ fn the_c_header_compiles_and_holds_the_sets_as_floats() {
     let printed = String::from_utf8(std::process::Command::new(&binary).output().unwrap().stdout).unwrap();
     let mut lines = printed.lines();
     for n in SIZES {
-        let file = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
+        let file = entry_text(&format!("halfplane/n{n:03}.txt"));
         for point in file.lines().filter(|l| !l.starts_with('#')) {
             let (x, y) = point.split_once(' ').unwrap();
             let line = lines.next().unwrap();
@@ -312,6 +317,53 @@ fn every_size_up_to_64_has_a_checked_pool_and_render_draws_from_it() {
     );
     assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
     assert!(out.is_file());
+}
+
+#[test]
+fn a_pool_run_better_than_its_entry_becomes_the_entry_that_atlas_build_writes() {
+    // A weak entry (20 evaluations), then a pool whose runs have 3,000 each.
+    let dir = temporary_atlas("pool-promotes");
+    let d = dir.to_str().unwrap();
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "8", "--budget", "20", "--seed", "1"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let weak = std::fs::read_to_string(dir.join("halfplane/n008.txt")).unwrap();
+    let o =
+        jaggies(&["atlas", "pool", "--dir", d, "--sizes", "8", "--runs", "2", "--budget", "3000", "--seed", "3"], "");
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(out.contains("one of the pool's runs is better"), "{out}");
+    let promoted = std::fs::read_to_string(dir.join("halfplane/n008.txt")).unwrap();
+    let value = |entry: &str| header(entry, "value").parse::<f64>().unwrap();
+    assert!(value(&promoted) < value(&weak), "{} not below {}", value(&promoted), value(&weak));
+    // The promoted entry is what its own command writes into an empty atlas, byte for byte.
+    let command = header(&promoted, "command");
+    let fresh = temporary_atlas("pool-promotes-rebuilt");
+    let mut arguments: Vec<&str> = command.strip_prefix("jaggies ").unwrap().split(' ').collect();
+    arguments.extend(["--dir", fresh.to_str().unwrap()]);
+    let o = jaggies(&arguments, "");
+    assert_eq!(o.status.code(), Some(0), "{command}: {}", text(&o).1);
+    assert_eq!(std::fs::read_to_string(fresh.join("halfplane/n008.txt")).unwrap(), promoted, "{command}");
+    // The pool is around the new entry, and the atlas checks.
+    let pool: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("pools/halfplane/n008.json")).unwrap()).unwrap();
+    assert_eq!(pool["best"].as_f64(), Some(value(&promoted)));
+    let o = jaggies(&["atlas", "check", "--dir", d], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    // Put the weak entry back under the pool, claiming to be the best: the check names the
+    // member below it.
+    std::fs::write(dir.join("halfplane/n008.txt"), &weak).unwrap();
+    let mut pool = pool;
+    pool["best"] = serde_json::json!(value(&weak));
+    std::fs::write(dir.join("pools/halfplane/n008.json"), pool.to_string()).unwrap();
+    let o = jaggies(&["atlas", "check", "--dir", d], "");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o).1.contains("pools/halfplane/n008.json: member 0") && text(&o).1.contains("below the entry's"),
+        "{}",
+        text(&o).1
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&fresh);
 }
 
 #[test]
@@ -408,8 +460,7 @@ fn rows<'a>(page: &'a str, first: Option<&str>) -> Vec<Vec<&'a str>> {
 
 /// The value in the header of the half-plane entry of `n` points.
 fn entry_value(n: usize) -> f64 {
-    let entry = std::fs::read_to_string(repository_atlas().join(format!("halfplane/n{n:03}.txt"))).unwrap();
-    header(&entry, "value").parse().unwrap()
+    header(&entry_text(&format!("halfplane/n{n:03}.txt")), "value").parse().unwrap()
 }
 
 #[test]

@@ -353,9 +353,16 @@ impl Budget {
         entry.method.contains(&self.method()) && entry.budget == self.spent() && entry.seed == self.seed
     }
 
-    /// The entry this budget finds for `n` points, its claims a fresh evaluation of its points.
-    /// Progress is in evaluations: [`START_CANDIDATES`] then the optimiser's.
+    /// The entry this budget finds for `n` points, its claims a fresh evaluation of its points:
+    /// [`Budget::entry`] of [`Budget::optimised`]. Progress is in evaluations:
+    /// [`START_CANDIDATES`] then the optimiser's.
     pub fn search(&self, n: usize, progress: &dyn Progress) -> Result<Entry, Error> {
+        self.entry(self.optimised(n, progress)?)
+    }
+
+    /// The optimiser's set for `n` points: the best of [`START_CANDIDATES`] `cmj` sets drawn with
+    /// the budget's seed, optimised with it.
+    pub fn optimised(&self, n: usize, progress: &dyn Progress) -> Result<Vec<Point>, Error> {
         let start = BestOf {
             kind: Kind::Cmj,
             n,
@@ -375,8 +382,14 @@ impl Budget {
             refinement: self.refinement,
         }
         .run(&start, progress)?;
+        Ok(found.points)
+    }
+
+    /// The entry for the set [`Budget::optimised`] found, or the grid where the grid is better.
+    pub fn entry(&self, optimised: Vec<Point>) -> Result<Entry, Error> {
+        let n = optimised.len();
         let command = format!("jaggies atlas build --sizes {n} {}", self.options());
-        let entry = Entry::new(found.points, self.measure, self.method(), self.spent(), self.seed, command.clone())?;
+        let entry = Entry::new(optimised, self.measure, self.method(), self.spent(), self.seed, command.clone())?;
         // The grid is optimal or nearly so for the smallest sizes, where annealing from random
         // starts may not reach it: an entry is never worse than the grid.
         let grid = Entry::new(

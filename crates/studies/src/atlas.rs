@@ -10,7 +10,6 @@ use jaggies::atlas::{file_name, Entry, EntryError};
 use jaggies::measures::Measure;
 use jaggies::progress::Progress;
 use jaggies::sampling::{generate, Kind};
-use jaggies::search::{BestOf, Optimize};
 use jaggies::Error;
 use std::path::{Path, PathBuf};
 
@@ -515,12 +514,41 @@ fn member(points: Vec<jaggies::Point>, measure: Measure, origin: String) -> Resu
     Ok((member, entry))
 }
 
+/// What [`build_pool`] made: the pool, and the entry it is built around when one of the pool's
+/// independent runs beat the entry it was given.
+#[derive(Clone, Debug)]
+pub struct PoolBuilt {
+    /// The pool, around [`PoolBuilt::better`] when there is one, else around the given entry.
+    pub pool: Pool,
+    /// The best of the runs that are strictly better than the given entry (exactly compared,
+    /// the first on a tie): the entry `jaggies atlas build` writes with the run's seed
+    /// ([`Budget::entry`]), to be written in its place.
+    pub better: Option<Entry>,
+}
+
 /// Builds the pool of `n` around `best`: the 8 symmetries of the entry, then of each of `runs`
-/// independent optimisations (`budget` evaluations from their own best-of-K start) that end
-/// within [`POOL_WITHIN`]; distinct sets only, each evaluated exactly.
-pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progress) -> Result<Pool, Error> {
+/// independent optimisations (`budget` evaluations from their own best-of-K start; run `r` is
+/// `jaggies atlas build` with the seed its members' origin names) that end within
+/// [`POOL_WITHIN`]; distinct sets only, each evaluated exactly. When a run is strictly better than
+/// `best`, the pool is built around that run's entry instead ([`PoolBuilt::better`]), `best`
+/// joining it as one more optimisation.
+pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progress) -> Result<PoolBuilt, Error> {
     let n = best.n();
-    let limit = best.value * (1.0 + POOL_WITHIN);
+    // The runs first: a run better than the entry becomes the entry the pool is built around.
+    let mut found = Vec::new();
+    let mut better: Option<Entry> = None;
+    for run in 0..runs {
+        let seed = jaggies::sampling::rng::hash(budget.seed, &[0x9001, run]);
+        let run_budget = Budget { seed, ..*budget };
+        let points = run_budget.optimised(n, progress)?;
+        let entry = run_budget.entry(points.clone())?;
+        if entry.improves_on(better.as_ref().unwrap_or(best)) {
+            better = Some(entry);
+        }
+        found.push((points, format!("run {run} (seed {seed})")));
+    }
+    let centre = better.as_ref().unwrap_or(best);
+    let limit = centre.value * (1.0 + POOL_WITHIN);
     let mut members: Vec<PoolMember> = Vec::new();
     let add = |points: &[jaggies::Point], what: &str, members: &mut Vec<PoolMember>| -> Result<(), Error> {
         for s in 0..8u8 {
@@ -534,23 +562,12 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
         }
         Ok(())
     };
-    add(&best.points, "the atlas entry", &mut members)?;
-    for run in 0..runs {
-        let seed = jaggies::sampling::rng::hash(budget.seed, &[0x9001, run]);
-        let start =
-            BestOf { kind: Kind::Cmj, n, candidates: START_CANDIDATES, seed, threads: None, measure: budget.measure }
-                .run(progress)?;
-        let start = jaggies::SampleSet::new(start.points)?;
-        let found = Optimize {
-            evaluations: budget.evaluations,
-            seed,
-            threads: None,
-            measure: budget.measure,
-            symmetry: budget.symmetry,
-            refinement: budget.refinement,
-        }
-        .run(&start, progress)?;
-        add(&found.points, &format!("run {run} (seed {seed})"), &mut members)?;
+    add(&centre.points, "the atlas entry", &mut members)?;
+    if better.is_some() {
+        add(&best.points, "the previous atlas entry", &mut members)?;
+    }
+    for (points, what) in &found {
+        add(points, what, &mut members)?;
     }
     // Small sets have few distinct near-optimal neighbours among optima (the 1-point optimum is
     // the centre, the 4-point one the grid, both symmetric): fill up with small perturbations of
@@ -560,7 +577,7 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
     let mut tries = 0;
     while members.len() < POOL_MEMBERS && tries < 4000 {
         tries += 1;
-        let moved: Vec<jaggies::Point> = best
+        let moved: Vec<jaggies::Point> = centre
             .points
             .iter()
             .map(|p| {
@@ -579,11 +596,18 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
             step *= 0.5;
         }
     }
-    Ok(Pool { n, measure: budget.measure.name().to_string(), best: best.value, members })
+    let pool = Pool { n, measure: budget.measure.name().to_string(), best: centre.value, members };
+    Ok(PoolBuilt { pool, better })
 }
 
+/// How far below its entry, relatively, a pool member may be: a turned or mirrored copy of the
+/// entry is the entry's set only up to the rounding of `1 − x` and `1 − y`, which moves the value
+/// by about 10⁻¹⁵; an optimisation that found a better set is below it by far more.
+const BELOW_ENTRY_BY_ROUNDING: f64 = 1e-9;
+
 /// Checks a pool against its entry: every member's claims exact, within [`POOL_WITHIN`] of the
-/// entry, of the entry's size, distinct, and at least [`POOL_MEMBERS`] of them.
+/// entry and not below it (beyond the rounding of its symmetric copies), of the entry's size,
+/// distinct, and at least [`POOL_MEMBERS`] of them.
 pub fn check_pool(pool: &Pool, best: &Entry) -> Result<(), String> {
     if pool.n != best.n() || pool.best != best.value {
         return Err(format!(
@@ -609,6 +633,13 @@ pub fn check_pool(pool: &Pool, best: &Entry) -> Result<(), String> {
             return Err(format!(
                 "member {k} ({}): its value is {}, not the {} claimed",
                 m.origin, fresh.value, m.value
+            ));
+        }
+        if fresh.value < best.value * (1.0 - BELOW_ENTRY_BY_ROUNDING) {
+            return Err(format!(
+                "member {k} ({}): {} is below the entry's {}, so the entry is not the best known set; \
+                 `jaggies atlas pool` with the pool's settings makes such a run the entry",
+                m.origin, fresh.value, best.value
             ));
         }
         if fresh.value > limit {

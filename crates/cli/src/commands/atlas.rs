@@ -22,7 +22,9 @@ pub enum Command {
     /// The atlas for a renderer: a C/C++ header of float tables, JSON, or a numpy array.
     Export(ExportArgs),
     /// Pools for per-pixel use: for each size, distinct sets within 5% of the entry (its 8
-    /// symmetries and those of independent optimisations), in pools/MEASURE/nNNN.json.
+    /// symmetries and those of independent optimisations), in pools/MEASURE/nNNN.json. An
+    /// optimisation strictly better than the entry becomes the entry, as `atlas build` with its
+    /// seed writes it, and the pool is built around it.
     Pool(PoolArgs),
     /// A progressive sequence: one ordering of N points whose every prefix has a low half-plane
     /// discrepancy, each prefix reported against the atlas at its size.
@@ -435,12 +437,32 @@ fn pool(args: &PoolArgs) -> Result<()> {
                 input(format!("{}: no entry to pool around", args.dir.join(file_name(budget.measure, n)).display()))
             })?
             .map_err(|e| input(format!("{}: {e}", file_name(budget.measure, n))))?;
-        let pool = studies_atlas::build_pool(&best, args.runs, &budget, &bar)?;
+        let built = studies_atlas::build_pool(&best, args.runs, &budget, &bar)?;
         let path = args.dir.join(studies_atlas::pool_file_name(budget.measure, n));
-        let mut text = serde_json::to_string_pretty(&pool).map_err(|e| crate::error::internal(e.to_string()))?;
+        let mut text = serde_json::to_string_pretty(&built.pool).map_err(|e| crate::error::internal(e.to_string()))?;
         text.push('\n');
-        OutputFile::prepare(&path)?.write(text.as_bytes())?;
-        let line = format!("{}: {} sets within 5% of {}\n", path.display(), pool.members.len(), best.value);
+        // Both files are prepared before either is written, and the entry is written first: a
+        // pool around a better entry that was not written would fail `atlas check`.
+        let pool_file = OutputFile::prepare(&path)?;
+        let mut line = String::new();
+        if let Some(entry) = &built.better {
+            let entry_path = args.dir.join(file_name(budget.measure, n));
+            OutputFile::prepare(&entry_path)?.write(entry.to_text().as_bytes())?;
+            line = format!(
+                "{}: {} (was {}: one of the pool's runs is better, `{}`)\n",
+                entry_path.display(),
+                entry.value,
+                best.value,
+                entry.command
+            );
+        }
+        pool_file.write(text.as_bytes())?;
+        line.push_str(&format!(
+            "{}: {} sets within 5% of {}\n",
+            path.display(),
+            built.pool.members.len(),
+            built.pool.best
+        ));
         bar.println(line.trim_end());
         lines.push_str(&line);
     }
