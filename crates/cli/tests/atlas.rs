@@ -367,6 +367,35 @@ fn a_pool_run_better_than_its_entry_becomes_the_entry_that_atlas_build_writes() 
 }
 
 #[test]
+fn an_entry_that_is_not_a_regular_file_is_refused_not_read_or_replaced() {
+    let dir = temporary_atlas("fifo");
+    let d = dir.to_str().unwrap();
+    let fifo = dir.join("halfplane/n009.txt");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    // Were the FIFO read, the reader would block until a writer came: this one comes and closes
+    // at once, so a regression fails on its message instead of hanging.
+    let writer = fifo.clone();
+    std::thread::spawn(move || while std::fs::OpenOptions::new().write(true).open(&writer).is_ok() {});
+    let commands: [&[&str]; 4] = [
+        &["atlas", "build", "--sizes", "9", "--budget", "30"],
+        &["atlas", "pool", "--sizes", "9", "--runs", "1", "--budget", "30"],
+        &["atlas", "check"],
+        &["best", "-n", "9"],
+    ];
+    for command in commands {
+        let mut arguments = command.to_vec();
+        arguments.extend(["--dir", d]);
+        let o = jaggies(&arguments, "");
+        let (_, err) = text(&o);
+        assert_eq!(o.status.code(), Some(2), "{command:?}: {err}");
+        assert!(err.contains("halfplane/n009.txt: not a regular file"), "{command:?}: {err}");
+        use std::os::unix::fs::FileTypeExt;
+        assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "{command:?} replaced the FIFO");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn every_half_plane_entry_is_below_every_generators_mean_and_at_or_below_the_grid() {
     // The generators are drawn and measured afresh here (4 seeds each; docs/atlas.md uses 16).
     let report =

@@ -42,9 +42,24 @@ pub fn embedded(measure: Measure, n: usize) -> Option<Result<Entry, EntryError>>
 
 /// The entry in `dir` for `measure` and `n`: `None` when there is no file.
 pub fn read(dir: &Path, measure: Measure, n: usize) -> Option<Result<Entry, EntryError>> {
-    let path = dir.join(file_name(measure, n));
-    let text = std::fs::read_to_string(&path).ok()?;
-    Some(Entry::parse(&text))
+    match read_regular(&dir.join(file_name(measure, n))) {
+        Ok(None) => None,
+        Ok(Some(text)) => Some(Entry::parse(&text)),
+        Err(message) => Some(Err(EntryError { line: None, message })),
+    }
+}
+
+/// The text of the file at `path` (through symlinks): `None` when there is none, and an error
+/// when something is there that is not a readable regular file. Reading a FIFO would block, and a
+/// device may never end; an unreadable entry must not pass for a missing one, which a build would
+/// then write over.
+fn read_regular(path: &Path) -> Result<Option<String>, String> {
+    match std::fs::metadata(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(format!("cannot read: {e}")),
+        Ok(m) if !m.is_file() => Err("not a regular file".to_string()),
+        Ok(_) => std::fs::read_to_string(path).map(Some).map_err(|e| format!("cannot read: {e}")),
+    }
 }
 
 /// One entry's check.
@@ -72,7 +87,10 @@ pub fn files(dir: &Path) -> std::io::Result<Vec<(String, String)>> {
                     measure.file_name().to_string_lossy(),
                     path.file_name().unwrap().to_string_lossy()
                 );
-                files.push((name, std::fs::read_to_string(&path)?));
+                let text = read_regular(&path)
+                    .and_then(|t| t.ok_or_else(|| "removed while reading".to_string()))
+                    .map_err(|e| std::io::Error::other(format!("{name}: {e}")))?;
+                files.push((name, text));
             }
         }
     }
@@ -161,7 +179,7 @@ pub enum Built {
 /// seed (so a rerun resumes), else searched and compared with it.
 pub fn build(dir: &Path, n: usize, budget: &Budget, progress: &dyn Progress) -> Result<Built, Error> {
     // An entry that is not what it claims is refused, not compared with.
-    let existing = verified(read(dir, budget.measure, n), budget.measure, n)?;
+    let existing = verified(read(dir, budget.measure, n), Some(dir), budget.measure, n)?;
     if let Some(entry) = existing.as_ref().filter(|e| budget.made(e)) {
         return Ok(Built::Skipped { entry: entry.clone() });
     }
@@ -355,16 +373,28 @@ pub fn entries(dir: Option<&Path>, measure: Measure) -> Result<Vec<Entry>, Error
             Some(dir) => read(dir, measure, n),
             None => embedded(measure, n),
         };
-        out.extend(verified(found, measure, n)?);
+        out.extend(verified(found, dir, measure, n)?);
     }
     Ok(out)
 }
 
-/// The entry found (or not) for `measure` and `n`, verified; the errors name its file.
-fn verified(found: Option<Result<Entry, EntryError>>, measure: Measure, n: usize) -> Result<Option<Entry>, Error> {
+/// The entry found, checked against its claims: an error names its file (in `dir`, the atlas
+/// directory given, or in the embedded atlas).
+fn verified(
+    found: Option<Result<Entry, EntryError>>,
+    dir: Option<&Path>,
+    measure: Measure,
+    n: usize,
+) -> Result<Option<Entry>, Error> {
     let Some(entry) = found else { return Ok(None) };
-    let fail =
-        |e: EntryError| Error::InvalidArgument { name: "atlas", message: format!("{}: {e}", file_name(measure, n)) };
+    let fail = |e: EntryError| match dir {
+        Some(dir) => Error::InvalidArgument {
+            name: "dir",
+            message: format!("{}: {e}", dir.join(file_name(measure, n)).display()),
+        },
+        // The binary's own copy, checked by the tests it was built with: not the user's input.
+        None => Error::System(format!("the atlas built into the binary, {}: {e}", file_name(measure, n))),
+    };
     let entry = entry.map_err(fail)?;
     entry.verify().map_err(fail)?;
     Ok(Some(entry))
