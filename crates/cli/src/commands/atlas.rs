@@ -436,7 +436,7 @@ fn pool(args: &PoolArgs) -> Result<()> {
             .ok_or_else(|| {
                 input(format!("{}: no entry to pool around", args.dir.join(file_name(budget.measure, n)).display()))
             })?
-            .map_err(|e| input(format!("{}: {e}", file_name(budget.measure, n))))?;
+            .map_err(|e| input(format!("{}: {e}", args.dir.join(file_name(budget.measure, n)).display())))?;
         let built = studies_atlas::build_pool(&best, args.runs, &budget, &bar)?;
         let path = args.dir.join(studies_atlas::pool_file_name(budget.measure, n));
         let mut text = serde_json::to_string_pretty(&built.pool).map_err(|e| crate::error::internal(e.to_string()))?;
