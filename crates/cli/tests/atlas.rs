@@ -33,6 +33,19 @@ fn temporary_atlas(name: &str) -> PathBuf {
     dir
 }
 
+/// Runs the command in `entry`'s header into an empty atlas (`scratch` names it) and asserts
+/// that it writes `entry` as `name`, byte for byte.
+fn assert_its_command_writes_it(entry: &str, name: &str, scratch: &str) {
+    let command = header(entry, "command");
+    let mut arguments: Vec<&str> = command.strip_prefix("jaggies ").expect("a jaggies command").split(' ').collect();
+    let dir = temporary_atlas(scratch);
+    arguments.extend(["--dir", dir.to_str().unwrap()]);
+    let o = jaggies(&arguments, "");
+    assert_eq!(o.status.code(), Some(0), "{command}: {}", text(&o).1);
+    assert_eq!(std::fs::read_to_string(dir.join(name)).unwrap(), entry, "{command}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 use jaggies_studies::atlas::SIZES;
 
 #[test]
@@ -115,15 +128,7 @@ fn an_entrys_command_reproduces_it_byte_for_byte() {
     for (measure, n) in [("halfplane", 3), ("halfplane", 4), ("halfplane", 8), ("star", 3), ("random-edge", 6)] {
         let name = format!("{measure}/n{n:03}.txt");
         let entry = entry_text(&name);
-        let command = header(&entry, "command");
-        let arguments: Vec<&str> = command.strip_prefix("jaggies ").expect("a jaggies command").split(' ').collect();
-        let dir = temporary_atlas(&format!("reproduce-{measure}-{n}"));
-        let mut all = arguments.clone();
-        all.extend(["--dir", dir.to_str().unwrap()]);
-        let o = jaggies(&all, "");
-        assert_eq!(o.status.code(), Some(0), "{command}: {}", text(&o).1);
-        assert_eq!(std::fs::read_to_string(dir.join(&name)).unwrap(), entry, "{command}");
-        let _ = std::fs::remove_dir_all(&dir);
+        assert_its_command_writes_it(&entry, &name, &format!("reproduce-{measure}-{n}"));
     }
 }
 
@@ -336,13 +341,7 @@ fn a_pool_run_better_than_its_entry_becomes_the_entry_that_atlas_build_writes() 
     let value = |entry: &str| header(entry, "value").parse::<f64>().unwrap();
     assert!(value(&promoted) < value(&weak), "{} not below {}", value(&promoted), value(&weak));
     // The promoted entry is what its own command writes into an empty atlas, byte for byte.
-    let command = header(&promoted, "command");
-    let fresh = temporary_atlas("pool-promotes-rebuilt");
-    let mut arguments: Vec<&str> = command.strip_prefix("jaggies ").unwrap().split(' ').collect();
-    arguments.extend(["--dir", fresh.to_str().unwrap()]);
-    let o = jaggies(&arguments, "");
-    assert_eq!(o.status.code(), Some(0), "{command}: {}", text(&o).1);
-    assert_eq!(std::fs::read_to_string(fresh.join("halfplane/n008.txt")).unwrap(), promoted, "{command}");
+    assert_its_command_writes_it(&promoted, "halfplane/n008.txt", "pool-promotes-rebuilt");
     // The pool is around the new entry, and the atlas checks.
     let pool: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("pools/halfplane/n008.json")).unwrap()).unwrap();
@@ -363,7 +362,6 @@ fn a_pool_run_better_than_its_entry_becomes_the_entry_that_atlas_build_writes() 
         text(&o).1
     );
     let _ = std::fs::remove_dir_all(&dir);
-    let _ = std::fs::remove_dir_all(&fresh);
 }
 
 #[test]
