@@ -72,6 +72,13 @@
 //! skipped centre nor a skipped direction holds a contender, so the value and the witness are the
 //! same as without them.
 //!
+//! *Spans only* (`sweep_spans`). After a few points move, a centre's lines change only within
+//! the spans of directions the moved points crossed (`super::incremental`). Its entries are made
+//! as for a whole sweep, then each span is cut from them as by `keep_span`, all spans in one pass
+//! over the keys as `u32` columns (`keep_spans`), and only the kept entries are sorted and swept,
+//! from the count at each span's start. The same passes as the whole sweep (`Pass::sweep_kept`)
+//! evaluate them, so each line's value is the same, bit for bit.
+//!
 //! *Parallelism.* The per-point sweeps are independent; with enough points they run on the current
 //! rayon pool (`sweep_centres`), each split of the range of centres keeping one running best. The
 //! best keeps every line within a margin of the float maximum and `Best::finish` decides among
@@ -107,6 +114,10 @@ pub(crate) struct Scratch {
     order: Vec<u64>,
     /// Buffers of the counting sort.
     unsorted: Vec<u64>,
+    /// A centre's entries before [`sweep_spans`] cuts its spans from them, and the cuts.
+    filled: Vec<u64>,
+    span_cuts: Vec<SpanCut>,
+    span_columns: SpanColumns,
     bucket_counts: Vec<u32>,
     fine_counts: Vec<u32>,
     /// The lines a sweep evaluates, collected before any is evaluated (see [`sweep`]).
@@ -125,7 +136,7 @@ pub(crate) struct Scratch {
     skipped_centres: usize,
     partial_sweeps: usize,
     /// The contenders' allocation, kept between evaluations.
-    contenders: Vec<Contender>,
+    pub(crate) contenders: Vec<Contender>,
     /// [`Pencil::sort_exactly`]'s comparisons of the run being swept.
     same_direction: Vec<bool>,
 }
@@ -1163,104 +1174,289 @@ pub(crate) fn sweep(d: &Distinct, weights: &[u32], i: usize, regular: bool, scra
     let entries = m - 1 + pencil.partners.len();
     // Every slot of these buffers is written before it is read: grow them, never clear them.
     grow(unsorted, entries);
-    grow(order, entries);
-    grow(candidates, entries.min(CHUNK + 1));
     fill_entries(d, i, pencil.partners, &mut unsorted[..entries]);
-    let unit_weights = d.n as usize == m;
     let span = match verdict {
         CentreVerdict::SweepKeys { low, high } => keep_span(&mut unsorted[..entries], weights, low, high),
         _ => None,
     };
     *partial_sweeps += span.is_some() as usize;
     // The whole sweep starts straight down, where the left side is every point after the centre.
-    let (entries, mut left) = span.unwrap_or_else(|| (entries, weight_after(d, weights, i)));
-    let corners = CornerEvents::new(centre);
-    let order = sort_entries(&mut unsorted[..entries], &mut order[..entries], bucket_counts, fine_counts);
+    let (entries, left) = span.unwrap_or_else(|| (entries, weight_after(d, weights, i)));
+    let buffers = SortAndPass { order, bucket_counts, fine_counts, candidates, same_direction };
+    let pass = Pass { pencil: &pencil, weights, centre_weight, regular, pruning: !*no_pruning, lipschitz };
+    pass.sweep_kept(&mut unsorted[..entries], left, buffers, best);
+}
 
-    // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
-    let mut evaluator = Evaluation {
-        pencil: &pencil,
-        interior: is_interior(centre),
-        regular,
-        pruning: !*no_pruning,
-        corners,
-        last_area: None,
-        lipschitz,
-    };
+/// The buffers of [`Pass::sweep_kept`], borrowed from a [`Scratch`].
+struct SortAndPass<'s> {
+    order: &'s mut Vec<u64>,
+    bucket_counts: &'s mut Vec<u32>,
+    fine_counts: &'s mut Vec<u32>,
+    candidates: &'s mut Vec<Candidate>,
+    same_direction: &'s mut Vec<bool>,
+}
 
-    // Pass 1 cuts the order into groups and collects the lines to evaluate; pass 2 evaluates them.
-    // They alternate over chunks of the order, so that the candidates stay in the first-level cache
-    // rather than making a round trip through memory at large `m`. Almost every group is a single
-    // point, after or before the centre at random: that case is counted without branches.
-    //
-    // The key-sorted order is made exact as the pass goes: where consecutive keys certify the
-    // order, a group ends; where they do not, the uncertain run starting there is sorted exactly
-    // (once: `run`) and group ends inside it are decided by the exact comparator, whose results
-    // the sort keeps where it moved nothing.
-    let len = order.len();
-    let mut run = ExactRun::default();
-    let mut k = 0;
-    while k < len {
-        let chunk_end = (k + CHUNK).min(len);
-        let mut count = 0;
-        while k < chunk_end {
-            let entry = order[k];
-            // k always starts a group: a group of one entry ends where it starts.
-            if k + 1 == len || certainly_before(entry, order[k + 1]) {
-                // Without duplicates every sample weighs one and every partner nothing: no load,
-                // which at large `m` is a miss in the weights.
-                let j = index_of(entry);
-                let weight = if unit_weights { (j < m) as u32 } else { weights[j] };
-                let mask = after_mask(entry);
-                let (after, before) = (weight & mask, weight & !mask);
+/// What [`Pass::sweep_kept`] needs to know about a centre and its set.
+struct Pass<'a> {
+    pencil: &'a Pencil<'a>,
+    weights: &'a [u32],
+    centre_weight: u32,
+    regular: bool,
+    pruning: bool,
+    lipschitz: f64,
+}
+
+impl Pass<'_> {
+    /// Sorts a centre's kept entries (`unsorted`: all of them, or those of a certified span,
+    /// [`keep_span`]) and evaluates their lines, starting with `left` sample points left of the
+    /// rotating line: the two passes of [`sweep`] and [`sweep_spans`].
+    #[inline(always)]
+    fn sweep_kept(&self, unsorted: &mut [u64], mut left: u32, buffers: SortAndPass, best: &mut Best) {
+        let SortAndPass { order, bucket_counts, fine_counts, candidates, same_direction } = buffers;
+        let Pass { pencil, weights, centre_weight, regular, pruning, lipschitz } = *self;
+        let (d, centre) = (pencil.d, pencil.centre);
+        let m = d.len();
+        let unit_weights = d.n as usize == m;
+        let entries = unsorted.len();
+        // Every slot of these buffers is written before it is read: grow them, never clear them.
+        grow(order, entries);
+        grow(candidates, entries.min(CHUNK + 1));
+        let corners = CornerEvents::new(centre);
+        let order = sort_entries(&mut unsorted[..entries], &mut order[..entries], bucket_counts, fine_counts);
+
+        // On the pixel's boundary the chord shapes degenerate; those centres use the general clipping.
+        let mut evaluator =
+            Evaluation { pencil, interior: is_interior(centre), regular, pruning, corners, last_area: None, lipschitz };
+
+        // Pass 1 cuts the order into groups and collects the lines to evaluate; pass 2 evaluates them.
+        // They alternate over chunks of the order, so that the candidates stay in the first-level cache
+        // rather than making a round trip through memory at large `m`. Almost every group is a single
+        // point, after or before the centre at random: that case is counted without branches.
+        //
+        // The key-sorted order is made exact as the pass goes: where consecutive keys certify the
+        // order, a group ends; where they do not, the uncertain run starting there is sorted exactly
+        // (once: `run`) and group ends inside it are decided by the exact comparator, whose results
+        // the sort keeps where it moved nothing.
+        let len = order.len();
+        let mut run = ExactRun::default();
+        let mut k = 0;
+        while k < len {
+            let chunk_end = (k + CHUNK).min(len);
+            let mut count = 0;
+            while k < chunk_end {
+                let entry = order[k];
+                // k always starts a group: a group of one entry ends where it starts.
+                if k + 1 == len || certainly_before(entry, order[k + 1]) {
+                    // Without duplicates every sample weighs one and every partner nothing: no load,
+                    // which at large `m` is a miss in the weights.
+                    let j = index_of(entry);
+                    let weight = if unit_weights { (j < m) as u32 } else { weights[j] };
+                    let mask = after_mask(entry);
+                    let (after, before) = (weight & mask, weight & !mask);
+                    let left_of_line = left - after;
+                    candidates[count] = Candidate { entry, left: left_of_line, on: centre_weight + after };
+                    // Evaluated here if the point is after the centre, or if it is a partner (weight 0).
+                    count += (before == 0) as usize;
+                    left = left_of_line + before;
+                    k += 1;
+                    continue;
+                }
+                // A group of several entries (collinear points, or partners on a sample line), or of
+                // one whose key is close to the next; it may run past the chunk's end, only a hint.
+                if k >= run.end {
+                    run = sort_uncertain_run(pencil, order, k, same_direction);
+                }
+                let entry = order[k];
+                let (mut after, mut before) = (0u32, 0u32);
+                let mut representative = entry;
+                let mut has_sample = false;
+                let mut e = k;
+                loop {
+                    let entry = order[e];
+                    let j = index_of(entry);
+                    let mask = after_mask(entry);
+                    after += weights[j] & mask;
+                    before += weights[j] & !mask;
+                    if j < m && !has_sample {
+                        has_sample = true;
+                        representative = entry;
+                    }
+                    e += 1;
+                    if e == len
+                        || certainly_before(entry, order[e])
+                        || run.later_than_previous(pencil, order, same_direction, e)
+                    {
+                        break;
+                    }
+                }
                 let left_of_line = left - after;
-                candidates[count] = Candidate { entry, left: left_of_line, on: centre_weight + after };
-                // Evaluated here if the point is after the centre, or if it is a partner (weight 0).
-                count += (before == 0) as usize;
+                // A sample line is evaluated from its lexicographically smallest point; a line of
+                // partners only is a single-point candidate of the centre.
+                candidates[count] = Candidate { entry: representative, left: left_of_line, on: centre_weight + after };
+                count += (before == 0 || !has_sample) as usize;
                 left = left_of_line + before;
-                k += 1;
-                continue;
+                k = e;
             }
-            // A group of several entries (collinear points, or partners on a sample line), or of
-            // one whose key is close to the next; it may run past the chunk's end, only a hint.
-            if k >= run.end {
-                run = sort_uncertain_run(&pencil, order, k, same_direction);
+            for c in &candidates[..count] {
+                evaluator.evaluate(c, best);
             }
-            let entry = order[k];
-            let (mut after, mut before) = (0u32, 0u32);
-            let mut representative = entry;
-            let mut has_sample = false;
-            let mut e = k;
-            loop {
-                let entry = order[e];
-                let j = index_of(entry);
-                let mask = after_mask(entry);
-                after += weights[j] & mask;
-                before += weights[j] & !mask;
-                if j < m && !has_sample {
-                    has_sample = true;
-                    representative = entry;
-                }
-                e += 1;
-                if e == len
-                    || certainly_before(entry, order[e])
-                    || run.later_than_previous(&pencil, order, same_direction, e)
-                {
-                    break;
-                }
-            }
-            let left_of_line = left - after;
-            // A sample line is evaluated from its lexicographically smallest point; a line of
-            // partners only is a single-point candidate of the centre.
-            candidates[count] = Candidate { entry: representative, left: left_of_line, on: centre_weight + after };
-            count += (before == 0 || !has_sample) as usize;
-            left = left_of_line + before;
-            k = e;
-        }
-        for c in &candidates[..count] {
-            evaluator.evaluate(c, best);
         }
     }
+}
+
+/// As [`sweep`] without the centre bound, but only for the lines whose exact keys are in one of
+/// `spans` (inclusive key ranges, sorted, at least three units apart): the lines a move of other
+/// points can have changed (`super::incremental`). The spans are cut from the centre's entries in
+/// one pass ([`keep_spans`]) and each is swept from the count at its start. Returns false, having
+/// offered nothing, when the keys do not certify a cut: then the caller sweeps the centre whole.
+pub(crate) fn sweep_spans(
+    d: &Distinct,
+    weights: &[u32],
+    i: usize,
+    regular: bool,
+    scratch: &mut Scratch,
+    best: &mut Best,
+    spans: &[(u64, u64)],
+) -> bool {
+    let centre = d.points[i];
+    let m = d.len();
+    assert!(m + 6 <= INDEX as usize, "at most 2^30 distinct points");
+    let partners = boundary_partners(centre);
+    let pencil = Pencil { d, centre, partners: partners.as_slice() };
+    let Scratch {
+        order,
+        unsorted,
+        filled,
+        span_cuts,
+        span_columns,
+        bucket_counts,
+        fine_counts,
+        candidates,
+        no_pruning,
+        same_direction,
+        ..
+    } = scratch;
+    let entries = m - 1 + pencil.partners.len();
+    grow(filled, entries);
+    grow(unsorted, entries);
+    fill_entries(d, i, pencil.partners, &mut filled[..entries]);
+    if !keep_spans(&filled[..entries], weights, spans, unsorted, span_columns, span_cuts) {
+        return false;
+    }
+    let pass = Pass {
+        pencil: &pencil,
+        weights,
+        centre_weight: d.weights[i],
+        regular,
+        pruning: !*no_pruning,
+        lipschitz: area_lipschitz(centre),
+    };
+    for cut in span_cuts.iter().filter(|cut| cut.kept > 0) {
+        let buffers = SortAndPass { order, bucket_counts, fine_counts, candidates, same_direction };
+        pass.sweep_kept(&mut unsorted[cut.start..cut.start + cut.kept], cut.left, buffers, best);
+    }
+    true
+}
+
+/// One span of [`keep_spans`]: where its entries start in the output, how many, and the weight
+/// left of the rotating line just before the first.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct SpanCut {
+    start: usize,
+    kept: usize,
+    left: u32,
+}
+
+/// [`keep_span`] for several spans at once: the entries that may be on a line whose exact key is
+/// in a span go to `out`, span after span, and `cuts` says where each span's are and the count at
+/// its start. False when the keys do not certify some span's cut.
+///
+/// A span `low..=high` keeps the computed keys `from = low − 1` to `to = high + 1` ([`keep_span`]).
+/// Its cut is certified, kept keys two units from the others, unless one key is `from − 1` and
+/// another `from` (then the two may be in either exact order), or one is `to` and another
+/// `to + 1`. Each span is one pass over the keys as `u32`s with the signed weights beside them, which
+/// the compiler vectorises (the spans are few, a move's one to eight), and a second pass only when
+/// it keeps something. The count at a span's start is the weight after the centre plus, short of
+/// the span, the weight before it less the weight after it.
+fn keep_spans(
+    entries: &[u64],
+    weights: &[u32],
+    spans: &[(u64, u64)],
+    out: &mut [u64],
+    columns: &mut SpanColumns,
+    cuts: &mut Vec<SpanCut>,
+) -> bool {
+    debug_assert!(spans.windows(2).all(|w| w[0].1 + 3 <= w[1].0), "sorted spans, apart: {spans:?}");
+    let SpanColumns { keys, signed, masks } = columns;
+    keys.clear();
+    keys.extend(entries.iter().map(|&entry| (entry >> 32) as u32));
+    signed.clear();
+    signed.extend(entries.iter().map(|&entry| {
+        let weight = weights[index_of(entry)] as i32;
+        if entry & AFTER_CENTRE != 0 {
+            -weight
+        } else {
+            weight
+        }
+    }));
+    let after_total = signed.iter().map(|&w| (-w).max(0) as u32).sum::<u32>();
+    if spans.len() > MAX_SPANS {
+        return false;
+    }
+    // Bit `s` of an entry's mask: the entry is in span `s`.
+    masks.clear();
+    masks.resize(entries.len(), 0);
+    cuts.clear();
+    let mut start = 0;
+    for (s, &(low, high)) in spans.iter().enumerate() {
+        let from = low.saturating_sub(1).min(u32::MAX as u64) as u32;
+        let to = (high + 1).min(u32::MAX as u64) as u32;
+        let (mut short, mut kept) = (0i32, 0u32);
+        let (mut below_from, mut at_from, mut at_to, mut above_to) = (0u32, 0u32, 0u32, 0u32);
+        for ((&key, &weight), mask) in keys.iter().zip(signed.iter()).zip(masks.iter_mut()) {
+            // `from ≤ key ≤ to` as one unsigned comparison.
+            let inside = key.wrapping_sub(from) <= to - from;
+            short += if key < from { weight } else { 0 };
+            kept += inside as u32;
+            *mask |= (inside as u32) << s;
+            below_from += (from > 0 && key == from.wrapping_sub(1)) as u32;
+            at_from += (key == from) as u32;
+            at_to += (key == to) as u32;
+            above_to += (to < u32::MAX && key == to.wrapping_add(1)) as u32;
+        }
+        if (below_from > 0 && at_from > 0) || (at_to > 0 && above_to > 0) {
+            return false;
+        }
+        let left = (after_total as i64 + short as i64) as u32;
+        cuts.push(SpanCut { start, kept: kept as usize, left });
+        start += kept as usize;
+    }
+    // Each kept entry to its span's next slot, the others to a spare slot, without a branch.
+    // There is a spare slot unless every entry is kept, and then none needs it.
+    let spare = start.min(out.len() - 1);
+    let mut next = [spare; MAX_SPANS + 1];
+    for (s, cut) in cuts.iter().enumerate() {
+        next[s] = cut.start;
+    }
+    for (&mask, &entry) in masks.iter().zip(entries) {
+        let s = (mask.trailing_zeros() as usize).min(MAX_SPANS);
+        out[next[s]] = entry;
+        next[s] += (mask != 0) as usize;
+    }
+    true
+}
+
+/// At most this many spans per sweep (a move of four points makes at most eight); more are
+/// refused, and the centre is swept whole.
+const MAX_SPANS: usize = 8;
+
+/// The keys and signed weights of a centre's entries, side by side, for [`keep_spans`].
+#[derive(Default)]
+pub(crate) struct SpanColumns {
+    keys: Vec<u32>,
+    signed: Vec<i32>,
+    /// Per entry, the spans it is in (bit `s` for span `s`).
+    masks: Vec<u32>,
 }
 
 /// Entries of the order per chunk of [`sweep`]'s two passes: 2¹¹ candidates are 32 KB.
@@ -1478,6 +1674,55 @@ mod tests {
             let mut entries = vec![entry(150, true, 0), entry(outside, false, 1)];
             assert!(keep_span(&mut entries, &weights, 100, 200).is_some(), "{outside} alone");
         }
+    }
+
+    /// `keep_spans` against `keep_span` span by span, on entries crowded into few keys (so that
+    /// keys meet the spans' ends and are one unit apart there) with random weights and sides:
+    /// the same refusals, and otherwise the same entries and counts for every span.
+    #[test]
+    fn keep_spans_cuts_every_span_as_keep_span_does() {
+        let mut rng = crate::sampling::rng::Rng::new(11);
+        let (mut refused, mut certified) = (0, 0);
+        for _ in 0..3000 {
+            let len = 1 + rng.below(40) as usize;
+            let weights: Vec<u32> = (0..len).map(|_| rng.below(4) as u32).collect();
+            let entries: Vec<u64> =
+                (0..len).map(|j| (rng.below(60) << 32) | ((rng.unit() < 0.5) as u64) << 31 | j as u64).collect();
+            let mut spans = Vec::new();
+            let mut low = rng.below(8);
+            while spans.len() < MAX_SPANS && low < 60 {
+                let high = low + rng.below(6);
+                spans.push((low, high));
+                low = high + 3 + rng.below(10);
+            }
+            let mut out = vec![0; len];
+            let (mut columns, mut cuts) = (SpanColumns::default(), Vec::new());
+            let got = keep_spans(&entries, &weights, &spans, &mut out, &mut columns, &mut cuts);
+            let expected: Vec<Option<(Vec<u64>, u32)>> = spans
+                .iter()
+                .map(|&(low, high)| {
+                    let mut copy = entries.clone();
+                    keep_span(&mut copy, &weights, low, high).map(|(kept, left)| {
+                        let mut kept = copy[..kept].to_vec();
+                        kept.sort_unstable();
+                        (kept, left)
+                    })
+                })
+                .collect();
+            if expected.iter().any(Option::is_none) {
+                assert!(!got, "refused by keep_span, not by keep_spans: {entries:?} {spans:?}");
+                refused += 1;
+                continue;
+            }
+            assert!(got, "refused by keep_spans only: {entries:?} {spans:?}");
+            certified += 1;
+            for (cut, expected) in cuts.iter().zip(&expected) {
+                let mut kept = out[cut.start..cut.start + cut.kept].to_vec();
+                kept.sort_unstable();
+                assert_eq!(Some((kept, cut.left)), expected.clone(), "{entries:?} {spans:?}");
+            }
+        }
+        assert!(refused > 100 && certified > 100, "both cases met: {refused} refused, {certified} certified");
     }
 
     /// The bound against brute force, centre by centre and line by line: every line through the

@@ -39,6 +39,7 @@
 pub mod angular;
 pub mod arrangement;
 pub mod brute;
+pub(crate) mod incremental;
 pub mod partial;
 pub(crate) mod small;
 pub mod sweep;

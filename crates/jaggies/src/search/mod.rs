@@ -39,6 +39,14 @@
 //! unchanged (it draws `u` only for worse candidates), so that the atlas entries it made still
 //! reproduce from their commands.
 //!
+//! *Incremental evaluation.* Past the small sets' kernel (`n > 64`), the quick chains keep a
+//! cache of every point's largest line (`Incremental`, in the `discrepancy::incremental` module):
+//! a moved orbit changes the counts only of the lines whose directions it crossed, so a candidate
+//! sweeps the moved points whole and only those spans of the others. Its decisions and values are
+//! the quick evaluation's, bit for bit (tested, and every atlas entry past 64 points rebuilds
+//! byte for byte from its command), at a third of the time at n = 256 (docs/benchmarks.md,
+//! "Incremental evaluation").
+//!
 //! *Minimax refinement* ([`Optimize::refinement`], the `minimax` module). Annealing ends within
 //! its last step of a local minimum. After the chains, the best set is refined by trust-region
 //! linear programs on its near-maximal lines, each step kept only when the exact value falls: it
@@ -58,10 +66,13 @@
 //! evaluation (per thread) when their progress asks.
 //!
 //! *Complexity.* `O(E · n² log n)` for `E` evaluations: a search is the discrepancy's inner loop.
+//! The incremental evaluation brings a candidate that moves `k` points to about `O(n² + k·n log n)`.
 
 mod minimax;
 pub mod progressive;
 
+use crate::discrepancy::incremental::Incremental;
+use crate::discrepancy::small::SMALL_MAX_POINTS;
 use crate::discrepancy::{Discrepancy, Evaluator};
 use crate::error::Error;
 use crate::measures::{Measure, Measured};
@@ -416,27 +427,51 @@ impl Optimize {
         if self.symmetry == Symmetry::None || measure != Measure::HalfPlane {
             let orbits = Orbits::new(Symmetry::None, start.len())?;
             let (points, value, spent) =
-                anneal(start.points(), &orbits, budget, chain_seed, measure, 0.0, false, progress)?;
+                anneal(start.points(), &orbits, budget, chain_seed, measure, 0.0, Candidates::Full, progress)?;
             return Ok(Chain { points, value, evaluations: spent });
         }
         let orbits = Orbits::new(self.symmetry.of_chain(start.len(), c), start.len())?;
         if orbits.order == 1 {
-            let (points, value, spent) =
-                anneal(start.points(), &orbits, budget, chain_seed, measure, 0.0, true, progress)?;
+            let (points, value, spent) = anneal(
+                start.points(),
+                &orbits,
+                budget,
+                chain_seed,
+                measure,
+                0.0,
+                Candidates::fast(start.len()),
+                progress,
+            )?;
             return Ok(Chain { points, value, evaluations: spent });
         }
         // Symmetric annealing, then a free polish from the middle of the schedule, which may
         // break the symmetry where that helps.
         let polish = budget / POLISH_SHARE;
         let folded = orbits.expand(&orbits.fold(start.points()));
-        let (points, value, spent) =
-            anneal(&folded, &orbits, budget - polish, chain_seed, measure, 0.0, true, progress)?;
+        let (points, value, spent) = anneal(
+            &folded,
+            &orbits,
+            budget - polish,
+            chain_seed,
+            measure,
+            0.0,
+            Candidates::fast(start.len()),
+            progress,
+        )?;
         if polish == 0 {
             return Ok(Chain { points, value, evaluations: spent });
         }
         let free = Orbits::new(Symmetry::None, start.len())?;
-        let (polished, polished_value, polish_spent) =
-            anneal(&points, &free, polish, hash(chain_seed, &[0x9011]), measure, 0.5, true, progress)?;
+        let (polished, polished_value, polish_spent) = anneal(
+            &points,
+            &free,
+            polish,
+            hash(chain_seed, &[0x9011]),
+            measure,
+            0.5,
+            Candidates::fast(start.len()),
+            progress,
+        )?;
         let (points, value) = if polished_value < value { (polished, polished_value) } else { (points, value) };
         Ok(Chain { points, value, evaluations: spent + polish_spent })
     }
@@ -732,6 +767,44 @@ fn star_moves(points: &[Point], s: &crate::measures::StarDiscrepancy) -> Moves {
 /// rejected moves cost a few centres' sweeps instead of all of them. (Drawing `u` for every
 /// move changes the random stream, so the plain annealing keeps its own, and its results.)
 #[allow(clippy::too_many_arguments)]
+/// One chain of `auto`'s first symmetry from `start` (folded into its space), evaluated quickly
+/// or incrementally: its best value (the benchmark's subject, `internals::quick_chain`).
+#[cfg(feature = "internals")]
+pub(crate) fn quick_chain(start: &[Point], budget: usize, seed: u64, incremental: bool) -> f64 {
+    let n = start.len();
+    let orbits = Orbits::new(Symmetry::Auto.of_chain(n, 0), n).expect("auto fits every size");
+    let folded = orbits.expand(&orbits.fold(start));
+    let candidates = if incremental { Candidates::Incremental } else { Candidates::Quick };
+    let progress = crate::progress::Quiet;
+    anneal(&folded, &orbits, budget, seed, Measure::HalfPlane, 0.0, candidates, &progress).expect("quiet").1
+}
+
+/// How a chain evaluates its candidates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Candidates {
+    /// Every candidate evaluated whole: the plain annealing, whose entries reproduce from it.
+    Full,
+    /// The threshold drawn first, and the quick evaluation (see the design note).
+    Quick,
+    /// The same decisions and values, bit for bit, from [`Incremental`]: only what a move changed
+    /// is swept again.
+    Incremental,
+}
+
+impl Candidates {
+    /// The quick evaluation at `n` points: the incremental one past the small sets' kernel, which
+    /// is cheaper there than the sweeps it would replace (docs/benchmarks.md, "Incremental
+    /// evaluation").
+    fn fast(n: usize) -> Candidates {
+        if n > SMALL_MAX_POINTS {
+            Candidates::Incremental
+        } else {
+            Candidates::Quick
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
 fn anneal(
     start: &[Point],
     orbits: &Orbits,
@@ -739,12 +812,24 @@ fn anneal(
     seed: u64,
     measure: Measure,
     from: f64,
-    quick: bool,
+    candidates: Candidates,
     progress: &dyn Progress,
 ) -> Result<(Vec<Point>, f64, usize), Error> {
+    let quick = candidates != Candidates::Full;
     debug_assert!(!quick || measure == Measure::HalfPlane);
     let mut rng = Rng::new(seed);
     let mut evaluator = Evaluator::new();
+    let mut incremental = (candidates == Candidates::Incremental).then(Incremental::new);
+    // The value, aimed moves and witness points of a set that becomes the current one.
+    let evaluate_current =
+        |points: &[Point], evaluator: &mut Evaluator, incremental: &mut Option<Incremental>| match incremental.as_mut()
+        {
+            Some(incremental) => {
+                let d = incremental.reset(points);
+                (d.value, halfplane_moves(points, &d), d.witness.through.to_vec())
+            }
+            None => value_and_moves(points, measure, evaluator),
+        };
     let n = start.len();
     let m = orbits.free;
     // The aimed moves of the whole set, as moves of representatives.
@@ -756,7 +841,7 @@ fn anneal(
     };
     let mut current = start.to_vec();
     // The current witness's points, which the quick evaluation sweeps first.
-    let (mut current_value, moves, mut current_first) = value_and_moves(&current, measure, &mut evaluator);
+    let (mut current_value, moves, mut current_first) = evaluate_current(&current, &mut evaluator, &mut incremental);
     let mut current_moves = to_representatives(moves);
     let mut spent = 1;
     if !progress.advance(1) {
@@ -778,6 +863,7 @@ fn anneal(
     let mut since_improvement = 0;
     let mut candidate_free: Vec<Point> = Vec::with_capacity(m);
     let mut first: Vec<Point> = Vec::new();
+    let mut moved_points: Vec<usize> = Vec::new();
     while spent < budget {
         let t = from + (1.0 - from) * spent as f64 / budget as f64;
         let step = step_start * (step_end / step_start).powf(t);
@@ -814,11 +900,16 @@ fn anneal(
             let bound = current_value - temperature * rng.unit().ln();
             first.clone_from(&current_first);
             first.extend((0..orbits.order).map(|r| candidate[r * m + moved]));
-            match evaluator.evaluate_valid_unless_above(&candidate, bound, &first) {
-                Some(d) => {
-                    let keep = d.value <= bound;
-                    (Some((d.value, halfplane_moves(&candidate, &d), d.witness.through.to_vec())), keep)
+            let d = match incremental.as_mut() {
+                Some(incremental) => {
+                    moved_points.clear();
+                    moved_points.extend((0..orbits.order).map(|r| r * m + moved));
+                    incremental.try_candidate(&candidate, &moved_points, bound, &first)
                 }
+                None => evaluator.evaluate_valid_unless_above(&candidate, bound, &first).filter(|d| d.value <= bound),
+            };
+            match d {
+                Some(d) => (Some((d.value, halfplane_moves(&candidate, &d), d.witness.through.to_vec())), true),
                 None => (None, false),
             }
         } else {
@@ -831,6 +922,9 @@ fn anneal(
             return Err(Error::Cancelled);
         }
         if let (Some((value, moves, witness)), true) = (evaluated, keep) {
+            if let Some(incremental) = incremental.as_mut() {
+                incremental.commit();
+            }
             current = candidate;
             current_value = value;
             current_moves = to_representatives(moves);
@@ -844,7 +938,7 @@ fn anneal(
             if since_improvement > 2000 {
                 // Stalled: go back to the best set.
                 current.clone_from(&best.0);
-                let (value, moves, witness) = value_and_moves(&current, measure, &mut evaluator);
+                let (value, moves, witness) = evaluate_current(&current, &mut evaluator, &mut incremental);
                 (current_value, current_moves, current_first) = (value, to_representatives(moves), witness);
                 since_improvement = 0;
             }
@@ -1089,6 +1183,26 @@ mod tests {
         assert_eq!(sorted(&orbits.expand(&orbits.fold(grid.points()))), sorted(grid.points()));
     }
 
+    /// The incremental evaluation changes no decision of a chain: the same set, value and
+    /// evaluations as the quick one, bit for bit, in every symmetry's space.
+    #[test]
+    fn an_incremental_chain_is_the_quick_chain_bit_for_bit() {
+        for (n, symmetry, budget) in [
+            (100, Symmetry::QuarterTurn, 3000),
+            (82, Symmetry::HalfTurn, 3000),
+            (81, Symmetry::QuarterTurn, 2000),
+            (70, Symmetry::None, 3000),
+        ] {
+            let orbits = Orbits::new(symmetry, n).unwrap();
+            let start = orbits.expand(&orbits.fold(generate(Kind::Cmj, n, 2).unwrap().points()));
+            let run =
+                |candidates| anneal(&start, &orbits, budget, 5, Measure::HalfPlane, 0.0, candidates, &Quiet).unwrap();
+            let (quick, incremental) = (run(Candidates::Quick), run(Candidates::Incremental));
+            assert_eq!(incremental, quick, "n = {n}, {symmetry}");
+            assert!(quick.1 < Evaluator::new().evaluate_valid(&start).value, "n = {n}: the chain improved its start");
+        }
+    }
+
     #[test]
     fn a_symmetric_chain_keeps_its_rotation_and_reports_the_oracle_value() {
         for (n, symmetry) in [
@@ -1100,7 +1214,7 @@ mod tests {
             let orbits = Orbits::new(symmetry, n).unwrap();
             let start = orbits.expand(&orbits.fold(generate(Kind::Cmj, n, 1).unwrap().points()));
             let (points, value, spent) =
-                anneal(&start, &orbits, 300, 9, Measure::HalfPlane, 0.0, true, &Quiet).unwrap();
+                anneal(&start, &orbits, 300, 9, Measure::HalfPlane, 0.0, Candidates::Quick, &Quiet).unwrap();
             assert_eq!(spent, 300);
             assert!(invariant(&points, (4 / orbits.order) as u8, 1e-15), "n = {n}");
             let oracle = brute::discrepancy(&SampleSet::new(points).unwrap());
