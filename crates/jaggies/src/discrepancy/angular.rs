@@ -1210,7 +1210,11 @@ impl Pass<'_> {
     /// Sorts a centre's kept entries (`unsorted`: all of them, or those of a certified span,
     /// [`keep_span`]) and evaluates their lines, starting with `left` sample points left of the
     /// rotating line: the two passes of [`sweep`] and [`sweep_spans`].
-    #[inline(always)]
+    ///
+    /// Not inlined: in one body of its own the evaluation and the exact sort of uncertain runs are
+    /// inlined into the passes, as they were when this was the end of [`sweep`]; inlined into both
+    /// callers, they were not, and a 1,024-point grid took 4% more instructions (cachegrind).
+    #[inline(never)]
     fn sweep_kept(&self, unsorted: &mut [u64], mut left: u32, buffers: SortAndPass, best: &mut Best) {
         let SortAndPass { order, bucket_counts, fine_counts, candidates, same_direction } = buffers;
         let Pass { pencil, weights, centre_weight, regular, pruning, lipschitz } = *self;
