@@ -1192,6 +1192,8 @@ mod tests {
             (82, Symmetry::HalfTurn, 3000),
             (81, Symmetry::QuarterTurn, 2000),
             (70, Symmetry::None, 3000),
+            // Past 256 points the whole sweeps also skip centres by their bound.
+            (262, Symmetry::HalfTurn, 600),
         ] {
             let orbits = Orbits::new(symmetry, n).unwrap();
             let start = orbits.expand(&orbits.fold(generate(Kind::Cmj, n, 2).unwrap().points()));
