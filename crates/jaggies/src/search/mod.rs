@@ -755,18 +755,6 @@ fn star_moves(points: &[Point], s: &crate::measures::StarDiscrepancy) -> Moves {
     moves
 }
 
-/// One annealing chain on an exact measure from `start` (whole orbits of `orbits`), moving the
-/// orbits' representatives: the best set, its value and the evaluations spent. The schedule
-/// begins at fraction `from` of its way (0: the start; 0.5: a polish with the middle's step and
-/// temperature).
-///
-/// With `quick` (the half-plane measure only), the Metropolis threshold is drawn before the
-/// candidate is evaluated: the candidate is kept exactly when its value is at most
-/// `current − T·ln u`, the same rule as `u < exp(−Δ/T)`. The evaluation then stops as soon as a
-/// line through the last witness's points or the moved points exceeds that bound, and most
-/// rejected moves cost a few centres' sweeps instead of all of them. (Drawing `u` for every
-/// move changes the random stream, so the plain annealing keeps its own, and its results.)
-#[allow(clippy::too_many_arguments)]
 /// One chain of `auto`'s first symmetry from `start` (folded into its space), evaluated quickly
 /// or incrementally: its best value (the benchmark's subject, `internals::quick_chain`).
 #[cfg(feature = "internals")]
@@ -792,9 +780,8 @@ enum Candidates {
 }
 
 impl Candidates {
-    /// The quick evaluation at `n` points: the incremental one past the small sets' kernel, which
-    /// is cheaper there than the sweeps it would replace (docs/benchmarks.md, "Incremental
-    /// evaluation").
+    /// The quick evaluation at `n` points: the incremental one past the small sets' kernel. Up to
+    /// 64 points the kernel is as fast (docs/benchmarks.md, "Incremental evaluation").
     fn fast(n: usize) -> Candidates {
         if n > SMALL_MAX_POINTS {
             Candidates::Incremental
@@ -804,6 +791,18 @@ impl Candidates {
     }
 }
 
+/// One annealing chain on an exact measure from `start` (whole orbits of `orbits`), moving the
+/// orbits' representatives: the best set, its value and the evaluations spent. The schedule
+/// begins at fraction `from` of its way (0: the start; 0.5: a polish with the middle's step and
+/// temperature).
+///
+/// With `Candidates::Quick` or `Incremental` (the half-plane measure only), the Metropolis
+/// threshold is drawn before the candidate is evaluated: the candidate is kept exactly when its
+/// value is at most `current − T·ln u`, the same rule as `u < exp(−Δ/T)`. The evaluation then
+/// stops as soon as a line through the last witness's points or the moved points exceeds that
+/// bound, and most rejected moves cost a few centres' sweeps instead of all of them. (Drawing `u`
+/// for every move changes the random stream, so the plain annealing keeps its own, and its
+/// results.) `Incremental` makes the same decisions from what the move changed.
 #[allow(clippy::too_many_arguments)]
 fn anneal(
     start: &[Point],
