@@ -41,8 +41,9 @@
 //! rebuilt from it.
 //!
 //! *Complexity.* A kept candidate with `k` moved points costs `k` whole sweeps, the sweeps of the
-//! centres whose maximum was crossed, and for every other centre one pass over its keys (`O(m)`,
-//! no sort) and the sort and sweep of its spans: about `O(m² + k·m log m)` against `O(m² log m)`.
+//! centres whose maximum was crossed, and for every other centre its keys and one vectorised pass
+//! over them per span (`O(k·m)`, no sort), then the sort and sweep of its spans' few entries:
+//! about `O(k·m² + k·m log m)` against `O(m² log m)`.
 //! The state is `O(m)`. Measured in docs/benchmarks.md ("Incremental evaluation").
 //!
 //! *Invariant* (`Incremental::validate`, run after each commit in the tests): the cached maxima

@@ -66,7 +66,8 @@
 //! evaluation (per thread) when their progress asks.
 //!
 //! *Complexity.* `O(E · n² log n)` for `E` evaluations: a search is the discrepancy's inner loop.
-//! The incremental evaluation brings a candidate that moves `k` points to about `O(n² + k·n log n)`.
+//! The incremental evaluation brings a candidate that moves `k` points to about `O(k·n²)`, with
+//! a small constant.
 
 mod minimax;
 pub mod progressive;
