@@ -402,7 +402,8 @@ mod tests {
         (0..n)
             .map(|k| match kind {
                 0 => Point::new(rng.unit(), rng.unit()),
-                1 => Point::new((k % 9) as f64 / 8.0, ((k / 9) % 9) as f64 / 8.0 + (k / 81) as f64 / 64.0),
+                // Rows of nine on the edges and between them, shifted up for every 81 points.
+                1 => Point::new((k % 9) as f64 / 8.0, (((k / 9) % 9) as f64 * 7.5 + (k / 81) as f64) / 64.0),
                 _ if k % 7 == 3 => Point::new(0.25, 0.75),
                 _ => Point::new(rng.unit(), rng.unit()),
             })
@@ -449,6 +450,7 @@ mod tests {
             let n = if symmetric { n / 4 * 4 } else { n };
             let mut current =
                 if symmetric { quarter_turns(&start(0, n / 4, &mut rng)) } else { start(seed % 3, n, &mut rng) };
+            assert!(crate::sample_set::SampleSet::new(current.clone()).is_ok(), "seed {seed}: {current:?}");
             let mut incremental = Incremental::new();
             let mut evaluator = Evaluator::new();
             let d = incremental.reset(&current);
@@ -475,6 +477,9 @@ mod tests {
                     }
                     indices
                 };
+                // The evaluators assume valid sets (points of the pixel, checked only in debug
+                // builds): every candidate must be one.
+                assert!(crate::sample_set::SampleSet::new(candidate.clone()).is_ok(), "seed {seed}: {candidate:?}");
                 let bound = value * (0.99 + 0.03 * rng.unit());
                 let mut first = witness.clone();
                 first.extend(indices.iter().map(|&k| candidate[k]));
