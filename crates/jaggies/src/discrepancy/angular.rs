@@ -194,7 +194,7 @@ pub(crate) fn sweep_centres<'f>(
             .into_par_iter()
             .filter(|i| is_pilot(i) == pilot)
             .try_fold(
-                || (Scratch::default(), Best::from_parts(fractions, seed, 0, Vec::new())),
+                || (Scratch::default(), Best::seeded(fractions, seed, Vec::new())),
                 |(mut scratch, mut best), i| {
                     if !progress.advance(d.weights[i] as u64) {
                         return Err(Cancelled);
@@ -1776,7 +1776,7 @@ mod tests {
                 }
                 let bound = CentreBound::new(&d, &weights, i);
                 for factor in [1.0, 0.97, 1.3] {
-                    let best = Best::from_parts(&fractions, factor * value + CONTENDER_MARGIN, 0, Vec::new());
+                    let best = Best::seeded(&fractions, factor * value + CONTENDER_MARGIN, Vec::new());
                     let verdict = centre_verdict(&bound, area_lipschitz(centre), &best, &mut scratch);
                     let (low, high) = match verdict {
                         CentreVerdict::SweepAll => continue,

@@ -159,8 +159,11 @@ impl Incremental {
         }
         let regular = coordinates_are_regular(&self.distinct.points);
         let m = self.distinct.len();
+        // A change between regular and tiny coordinates changes the area formula of every line:
+        // then every point is swept whole, as if it had moved.
+        let every_line_changed = regular != self.regular;
         self.moved.clear();
-        self.moved.resize(points.len(), regular != self.regular);
+        self.moved.resize(points.len(), every_line_changed);
         for &k in moved {
             self.moved[k] = true;
         }
@@ -283,10 +286,9 @@ impl Incremental {
         if crossed || width > KEY_MAX / 4 {
             return self.whole_sweep(i, regular);
         }
-        let mut contenders = std::mem::take(&mut self.scratch.contenders);
-        // Cleared: a stale contender of another centre could tie the maximum and give its key.
-        contenders.clear();
-        let mut best = Best::from_parts(&self.fractions, cached.0, 0, contenders);
+        // Seeded empty: a stale contender of another centre could tie the maximum and give its key.
+        let contenders = std::mem::take(&mut self.scratch.contenders);
+        let mut best = Best::seeded(&self.fractions, cached.0, contenders);
         let spans = std::mem::take(&mut self.spans);
         let certified =
             angular::sweep_spans(&self.distinct, &self.weights, i, regular, &mut self.scratch, &mut best, &spans);

@@ -462,6 +462,16 @@ impl<'a> Best<'a> {
         (self.value, self.non_finite, self.contenders)
     }
 
+    /// An empty best that offers must pass `value` to enter, reusing `buffer`'s allocation
+    /// (its contents are dropped): the start of a sweep that only looks for lines above a
+    /// value already known.
+    pub(crate) fn seeded(fractions: &'a [f64], value: f64, buffer: Vec<Contender>) -> Best<'a> {
+        let mut best = Best::with_buffer(fractions, buffer);
+        best.value = value;
+        best.threshold = value - CONTENDER_MARGIN;
+        best
+    }
+
     /// A best rebuilt from parts (see [`Best::into_parts`]).
     pub(crate) fn from_parts(
         fractions: &'a [f64],

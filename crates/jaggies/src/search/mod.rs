@@ -432,47 +432,24 @@ impl Optimize {
             return Ok(Chain { points, value, evaluations: spent });
         }
         let orbits = Orbits::new(self.symmetry.of_chain(start.len(), c), start.len())?;
+        let fast = Candidates::fast(start.len());
         if orbits.order == 1 {
-            let (points, value, spent) = anneal(
-                start.points(),
-                &orbits,
-                budget,
-                chain_seed,
-                measure,
-                0.0,
-                Candidates::fast(start.len()),
-                progress,
-            )?;
+            let (points, value, spent) =
+                anneal(start.points(), &orbits, budget, chain_seed, measure, 0.0, fast, progress)?;
             return Ok(Chain { points, value, evaluations: spent });
         }
         // Symmetric annealing, then a free polish from the middle of the schedule, which may
         // break the symmetry where that helps.
         let polish = budget / POLISH_SHARE;
         let folded = orbits.expand(&orbits.fold(start.points()));
-        let (points, value, spent) = anneal(
-            &folded,
-            &orbits,
-            budget - polish,
-            chain_seed,
-            measure,
-            0.0,
-            Candidates::fast(start.len()),
-            progress,
-        )?;
+        let (points, value, spent) =
+            anneal(&folded, &orbits, budget - polish, chain_seed, measure, 0.0, fast, progress)?;
         if polish == 0 {
             return Ok(Chain { points, value, evaluations: spent });
         }
         let free = Orbits::new(Symmetry::None, start.len())?;
-        let (polished, polished_value, polish_spent) = anneal(
-            &points,
-            &free,
-            polish,
-            hash(chain_seed, &[0x9011]),
-            measure,
-            0.5,
-            Candidates::fast(start.len()),
-            progress,
-        )?;
+        let (polished, polished_value, polish_spent) =
+            anneal(&points, &free, polish, hash(chain_seed, &[0x9011]), measure, 0.5, fast, progress)?;
         let (points, value) = if polished_value < value { (polished, polished_value) } else { (points, value) };
         Ok(Chain { points, value, evaluations: spent + polish_spent })
     }
