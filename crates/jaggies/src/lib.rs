@@ -83,12 +83,13 @@ pub mod internals {
         (d.points, d.weights)
     }
 
+    pub use crate::search::ChainEvaluation;
+
     /// The best value of one annealing chain of `budget` evaluations from `start`, in the space of
-    /// the symmetry `auto` gives its first chain, with the quick evaluation (`incremental` false)
-    /// or the incremental one: the two make the same decisions, and the benchmark compares
-    /// their times.
-    pub fn quick_chain(start: &[Point], budget: usize, seed: u64, incremental: bool) -> f64 {
-        crate::search::quick_chain(start, budget, seed, incremental)
+    /// the symmetry `auto` gives its first chain, with the quick evaluation or one of the
+    /// incremental ones: all make the same decisions, and the benchmark compares their times.
+    pub fn quick_chain(start: &[Point], budget: usize, seed: u64, evaluation: ChainEvaluation) -> f64 {
+        crate::search::quick_chain(start, budget, seed, evaluation)
     }
 
     /// An empty arrangement, for tests that insert lines one at a time ([`insert_line`]).

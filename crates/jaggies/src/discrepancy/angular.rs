@@ -1311,8 +1311,9 @@ impl Pass<'_> {
 /// As [`sweep`] without the centre bound, but only for the lines whose exact keys are in one of
 /// `spans` (inclusive key ranges, sorted, at least three units apart): the lines a move of other
 /// points can have changed (`super::incremental`). The spans are cut from the centre's entries in
-/// one pass ([`keep_spans`]) and each is swept from the count at its start. Returns false, having
-/// offered nothing, when the keys do not certify a cut: then the caller sweeps the centre whole.
+/// one pass ([`keep_spans`]) and each is swept from the count at its start ([`sweep_cuts`]).
+/// Returns false, having offered nothing, when the keys do not certify a cut: then the caller
+/// sweeps the centre whole.
 pub(crate) fn sweep_spans(
     d: &Distinct,
     weights: &[u32],
@@ -1322,31 +1323,54 @@ pub(crate) fn sweep_spans(
     best: &mut Best,
     spans: &[(u64, u64)],
 ) -> bool {
-    let centre = d.points[i];
-    let m = d.len();
-    assert!(m + 6 <= INDEX as usize, "at most 2^30 distinct points");
-    let partners = boundary_partners(centre);
-    let pencil = Pencil { d, centre, partners: partners.as_slice() };
-    let Scratch {
-        order,
-        unsorted,
-        filled,
-        span_cuts,
-        span_columns,
-        bucket_counts,
-        fine_counts,
-        candidates,
-        no_pruning,
-        same_direction,
-        ..
-    } = scratch;
-    let entries = m - 1 + pencil.partners.len();
+    assert!(d.len() + 6 <= INDEX as usize, "at most 2^30 distinct points");
+    let partners = boundary_partners(d.points[i]);
+    let entries = d.len() - 1 + partners.as_slice().len();
+    let Scratch { unsorted, filled, span_cuts, span_columns, .. } = scratch;
     grow(filled, entries);
     grow(unsorted, entries);
-    fill_entries(d, i, pencil.partners, &mut filled[..entries]);
+    fill_entries(d, i, partners.as_slice(), &mut filled[..entries]);
     if !keep_spans(&filled[..entries], weights, spans, unsorted, span_columns, span_cuts) {
         return false;
     }
+    sweep_cuts(d, weights, i, regular, scratch, best);
+    true
+}
+
+/// The `i`-th centre's entry for a point (`index < m`) or partner (`index = m + p`): its key,
+/// whether it is lexicographically after the centre, its index; as [`fill_entries`] makes them.
+#[inline]
+pub(crate) fn entry_of(key: u32, after: bool, index: usize) -> u64 {
+    debug_assert!(index as u64 <= INDEX);
+    (key as u64) << 32 | (after as u64) << 31 | index as u64
+}
+
+impl Scratch {
+    /// Where a cut of a centre with `entries` entries (its other points and partners) goes for
+    /// [`sweep_cuts`]: room for every entry, and the cuts, cleared.
+    pub(crate) fn span_buffers(&mut self, entries: usize) -> (&mut [u64], &mut Vec<SpanCut>) {
+        grow(&mut self.unsorted, entries);
+        self.span_cuts.clear();
+        (&mut self.unsorted[..entries], &mut self.span_cuts)
+    }
+}
+
+/// Sweeps the `i`-th centre's spans as cut into the scratch ([`keep_spans`], or the same cut from
+/// a kept order, `super::pencil_orders`): each span's lines, from the count at its start.
+pub(crate) fn sweep_cuts(
+    d: &Distinct,
+    weights: &[u32],
+    i: usize,
+    regular: bool,
+    scratch: &mut Scratch,
+    best: &mut Best,
+) {
+    let centre = d.points[i];
+    let partners = boundary_partners(centre);
+    let pencil = Pencil { d, centre, partners: partners.as_slice() };
+    let Scratch {
+        order, unsorted, span_cuts, bucket_counts, fine_counts, candidates, no_pruning, same_direction, ..
+    } = scratch;
     let pass = Pass {
         pencil: &pencil,
         weights,
@@ -1359,16 +1383,35 @@ pub(crate) fn sweep_spans(
         let buffers = SortAndPass { order, bucket_counts, fine_counts, candidates, same_direction };
         pass.sweep_kept(&mut unsorted[cut.start..cut.start + cut.kept], cut.left, buffers, best);
     }
-    true
+}
+
+/// [`keep_spans`] of the `i`-th centre's entries, as [`sweep_spans`] cuts them (tests compare
+/// `super::pencil_orders` with it).
+#[cfg(test)]
+pub(crate) fn cut_from_keys(
+    d: &Distinct,
+    weights: &[u32],
+    i: usize,
+    spans: &[(u64, u64)],
+    scratch: &mut Scratch,
+) -> Option<(Vec<u64>, Vec<SpanCut>)> {
+    let partners = boundary_partners(d.points[i]);
+    let entries = d.len() - 1 + partners.as_slice().len();
+    let Scratch { unsorted, filled, span_cuts, span_columns, .. } = scratch;
+    grow(filled, entries);
+    grow(unsorted, entries);
+    fill_entries(d, i, partners.as_slice(), &mut filled[..entries]);
+    keep_spans(&filled[..entries], weights, spans, unsorted, span_columns, span_cuts)
+        .then(|| (unsorted[..entries].to_vec(), span_cuts.clone()))
 }
 
 /// One span of [`keep_spans`]: where its entries start in the output, how many, and the weight
 /// left of the rotating line just before the first.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct SpanCut {
-    start: usize,
-    kept: usize,
-    left: u32,
+    pub(crate) start: usize,
+    pub(crate) kept: usize,
+    pub(crate) left: u32,
 }
 
 /// [`keep_span`] for several spans at once: the entries that may be on a line whose exact key is
@@ -1452,7 +1495,7 @@ fn keep_spans(
 
 /// At most this many spans per sweep (a move of four points makes at most eight); more are
 /// refused, and the centre is swept whole.
-const MAX_SPANS: usize = 8;
+pub(crate) const MAX_SPANS: usize = 8;
 
 /// The keys and signed weights of a centre's entries, side by side, for [`keep_spans`].
 #[derive(Default)]

@@ -41,16 +41,21 @@
 //! rebuilt from it.
 //!
 //! *Complexity.* A kept candidate with `k` moved points costs `k` whole sweeps, the sweeps of the
-//! centres whose maximum was crossed, and for every other centre its keys and one vectorised pass
-//! over them per span (`O(k·m)`, no sort), then the sort and sweep of its spans' few entries:
-//! about `O(k·m² + k·m log m)` against `O(m² log m)`.
-//! The state is `O(m)`. Measured in docs/benchmarks.md ("Incremental evaluation").
+//! centres whose maximum was crossed, and for every other centre the cut of its spans, then the
+//! sort and sweep of their few entries. Up to [`SORTED_MAX_POINTS`] points a cut is binary
+//! searches in the centre's pencil kept in key order ([`PencilOrders`], `O(k log m)` plus what it
+//! keeps; a commit slides the moved points' entries in every order): about `O(k·m log m)` a
+//! candidate against `O(m² log m)`. Past the cap, where the orders' `O(m²)` memory would be too
+//! much, the cut computes the centre's keys and makes one vectorised pass over them per span
+//! (`O(k·m)` a centre). The state is `O(m)`, with the orders `O(m²)`. Measured in
+//! docs/benchmarks.md ("Incremental evaluation", "Kept pencil orders").
 //!
 //! *Invariant* (`Incremental::validate`, run after each commit in the tests): the cached maxima
 //! and the witness keys are those of whole sweeps of the current set.
 
 use super::angular::{self, Scratch};
-use super::{fractions, Best, Contender, Discrepancy, Evaluator, CONTENDER_MARGIN};
+use super::pencil_orders::{MovedEntry, PencilOrders, SORTED_MAX_POINTS};
+use super::{boundary_partners, fractions, Best, Contender, Discrepancy, Evaluator, CONTENDER_MARGIN};
 use crate::construct::fast::coordinates_are_regular;
 use crate::predicates::{lex_key, pencil_half, pencil_key, Point, Sign};
 use crate::sample_set::Distinct;
@@ -95,11 +100,27 @@ pub(crate) struct Incremental {
     order: Vec<usize>,
     /// For sets the cache does not describe.
     whole: Evaluator,
+    /// Every point's pencil in key order, for the span cuts (`ordered`: they describe `points`;
+    /// sets of at most [`SORTED_MAX_POINTS`] points unless `keys_only`).
+    orders: PencilOrders,
+    ordered: bool,
+    keys_only: bool,
+    /// The moved points seen from the centre being updated.
+    moved_entries: Vec<MovedEntry>,
+    /// The candidate's moved points (caller's indices), for the commit, and as flags.
+    staged_moved: Vec<usize>,
+    staged_flags: Vec<bool>,
 }
 
 impl Incremental {
     pub(crate) fn new() -> Incremental {
         Incremental::default()
+    }
+
+    /// An evaluator that cuts the spans from freshly computed keys at every size, as it does
+    /// above [`SORTED_MAX_POINTS`] points (tests compare the two).
+    pub(crate) fn keys_only() -> Incremental {
+        Incremental { keys_only: true, ..Incremental::default() }
     }
 
     /// Makes `points` (a valid sample set, as the optimisers make them) the current set and
@@ -120,8 +141,12 @@ impl Incremental {
         self.points.clear();
         self.points.extend_from_slice(points);
         self.cached = self.prepare(points);
+        self.ordered = self.cached && !self.keys_only && points.len() <= SORTED_MAX_POINTS;
         if !self.cached {
             return false;
+        }
+        if self.ordered {
+            self.orders.build(points);
         }
         self.regular = coordinates_are_regular(&self.distinct.points);
         let mut maxima = std::mem::take(&mut self.maxima);
@@ -201,6 +226,8 @@ impl Incremental {
         self.staged_points.clear();
         self.staged_points.extend_from_slice(points);
         (self.staged_whole, self.staged_regular) = (false, regular);
+        self.staged_moved.clear();
+        self.staged_moved.extend_from_slice(moved);
         Some(d)
     }
 
@@ -215,6 +242,14 @@ impl Incremental {
         std::mem::swap(&mut self.points, &mut self.staged_points);
         std::mem::swap(&mut self.maxima, &mut self.staged);
         self.regular = self.staged_regular;
+        if self.ordered {
+            self.staged_flags.clear();
+            self.staged_flags.resize(self.points.len(), false);
+            for &k in &self.staged_moved {
+                self.staged_flags[k] = true;
+            }
+            self.orders.commit(&self.staged_points, &self.points, &self.staged_moved, &self.staged_flags);
+        }
     }
 
     /// Makes `points` the candidate's distinct points; false when two coincide.
@@ -261,6 +296,7 @@ impl Incremental {
         let cached = self.maxima[k];
         let centre = self.distinct.points[i];
         self.spans.clear();
+        self.moved_entries.clear();
         for &s in moved {
             let (from, to) = (self.points[s], self.distinct.points[self.position[s]]);
             if from == centre || to == centre {
@@ -268,6 +304,11 @@ impl Incremental {
             }
             let (key_from, after_from) = key_and_side(centre, from);
             let (key_to, after_to) = key_and_side(centre, to);
+            self.moved_entries.push(MovedEntry {
+                index: s,
+                from: (key_from as u32, after_from),
+                to: (key_to as u32, after_to),
+            });
             // Exact keys are within half a unit of the computed ones: the spans are widened by one.
             let (low, high) = (key_from.min(key_to), key_from.max(key_to));
             if after_from == after_to {
@@ -290,8 +331,18 @@ impl Incremental {
         let contenders = std::mem::take(&mut self.scratch.contenders);
         let mut best = Best::seeded(&self.fractions, cached.0, contenders);
         let spans = std::mem::take(&mut self.spans);
-        let certified =
-            angular::sweep_spans(&self.distinct, &self.weights, i, regular, &mut self.scratch, &mut best, &spans);
+        let certified = if self.ordered {
+            // The same cut as `sweep_spans` makes from the keys, from the kept orders.
+            let entries = self.distinct.len() - 1 + boundary_partners(centre).as_slice().len();
+            let (out, cuts) = self.scratch.span_buffers(entries);
+            let certified = self.orders.cut(k, &self.moved_entries, &self.moved, &self.position, &spans, out, cuts);
+            if certified {
+                angular::sweep_cuts(&self.distinct, &self.weights, i, regular, &mut self.scratch, &mut best);
+            }
+            certified
+        } else {
+            angular::sweep_spans(&self.distinct, &self.weights, i, regular, &mut self.scratch, &mut best, &spans)
+        };
         self.spans = spans;
         if !certified {
             let (_, _, contenders) = best.into_parts();
@@ -333,6 +384,9 @@ impl Incremental {
         let points = self.points.clone();
         if !self.prepare(&points) {
             return Err("the cache describes a set with coincident points".into());
+        }
+        if self.ordered {
+            self.orders.validate(&points)?;
         }
         for i in 0..self.distinct.len() {
             let k = self.caller[i];
@@ -453,7 +507,8 @@ mod tests {
             let mut current =
                 if symmetric { quarter_turns(&start(0, n / 4, &mut rng)) } else { start(seed % 3, n, &mut rng) };
             assert!(crate::sample_set::SampleSet::new(current.clone()).is_ok(), "seed {seed}: {current:?}");
-            let mut incremental = Incremental::new();
+            // Odd seeds cut the spans from fresh keys, even ones from the kept orders.
+            let mut incremental = if seed % 2 == 1 { Incremental::keys_only() } else { Incremental::new() };
             let mut evaluator = Evaluator::new();
             let d = incremental.reset(&current);
             assert_eq!(d, evaluator.evaluate_valid(&current), "seed {seed}: reset");

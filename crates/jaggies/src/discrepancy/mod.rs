@@ -41,6 +41,7 @@ pub mod arrangement;
 pub mod brute;
 pub(crate) mod incremental;
 pub mod partial;
+pub(crate) mod pencil_orders;
 pub(crate) mod small;
 pub mod sweep;
 

@@ -39,13 +39,14 @@
 //! unchanged (it draws `u` only for worse candidates), so that the atlas entries it made still
 //! reproduce from their commands.
 //!
-//! *Incremental evaluation.* Past the small sets' kernel (`n > 64`), the quick chains keep a
+//! *Incremental evaluation.* From 57 points (`INCREMENTAL_MIN_POINTS`), the quick chains keep a
 //! cache of every point's largest line (`Incremental`, in the `discrepancy::incremental` module):
 //! a moved orbit changes the counts only of the lines whose directions it crossed, so a candidate
-//! sweeps the moved points whole and only those spans of the others. Its decisions and values are
-//! the quick evaluation's, bit for bit (tested, and every atlas entry past 64 points rebuilds
-//! byte for byte from its command), at a third of the time at n = 256 (docs/benchmarks.md,
-//! "Incremental evaluation").
+//! sweeps the moved points whole and only those spans of the others, found by binary search in
+//! every point's pencil kept in key order (`discrepancy::pencil_orders`). Its decisions and values
+//! are the quick evaluation's, bit for bit (tested, and the atlas entries rebuild byte for byte
+//! from their commands), at a sixth of the time at n = 256 (docs/benchmarks.md, "Incremental
+//! evaluation" and "Kept pencil orders").
 //!
 //! *Minimax refinement* ([`Optimize::refinement`], the `minimax` module). Annealing ends within
 //! its last step of a local minimum. After the chains, the best set is refined by trust-region
@@ -73,7 +74,6 @@ mod minimax;
 pub mod progressive;
 
 use crate::discrepancy::incremental::Incremental;
-use crate::discrepancy::small::SMALL_MAX_POINTS;
 use crate::discrepancy::{Discrepancy, Evaluator};
 use crate::error::Error;
 use crate::measures::{Measure, Measured};
@@ -736,13 +736,29 @@ fn star_moves(points: &[Point], s: &crate::measures::StarDiscrepancy) -> Moves {
 /// One chain of `auto`'s first symmetry from `start` (folded into its space), evaluated quickly
 /// or incrementally: its best value (the benchmark's subject, `internals::quick_chain`).
 #[cfg(feature = "internals")]
-pub(crate) fn quick_chain(start: &[Point], budget: usize, seed: u64, incremental: bool) -> f64 {
+pub(crate) fn quick_chain(start: &[Point], budget: usize, seed: u64, evaluation: ChainEvaluation) -> f64 {
     let n = start.len();
     let orbits = Orbits::new(Symmetry::Auto.of_chain(n, 0), n).expect("auto fits every size");
     let folded = orbits.expand(&orbits.fold(start));
-    let candidates = if incremental { Candidates::Incremental } else { Candidates::Quick };
+    let candidates = match evaluation {
+        ChainEvaluation::Quick => Candidates::Quick,
+        ChainEvaluation::IncrementalFromKeys => Candidates::IncrementalFromKeys,
+        ChainEvaluation::Incremental => Candidates::Incremental,
+    };
     let progress = crate::progress::Quiet;
     anneal(&folded, &orbits, budget, seed, Measure::HalfPlane, 0.0, candidates, &progress).expect("quiet").1
+}
+
+/// How the benchmark's chain evaluates its candidates (`internals::quick_chain`).
+#[cfg(feature = "internals")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChainEvaluation {
+    /// The quick evaluation.
+    Quick,
+    /// The incremental one, cutting the spans from fresh keys (as past 1,024 points).
+    IncrementalFromKeys,
+    /// The incremental one, cutting the spans from the kept orders of the pencils.
+    Incremental,
 }
 
 /// How a chain evaluates its candidates.
@@ -755,19 +771,28 @@ enum Candidates {
     /// The same decisions and values, bit for bit, from [`Incremental`]: only what a move changed
     /// is swept again.
     Incremental,
+    /// The same, cutting the spans from fresh keys at every size, as [`Incremental`] does past
+    /// its orders' cap (the tests and the benchmark compare the two).
+    #[cfg_attr(not(any(test, feature = "internals")), allow(dead_code))]
+    IncrementalFromKeys,
 }
 
 impl Candidates {
-    /// The quick evaluation at `n` points: the incremental one past the small sets' kernel. Up to
-    /// 64 points the kernel is as fast (docs/benchmarks.md, "Incremental evaluation").
+    /// The quick evaluation at `n` points: the incremental one from [`INCREMENTAL_MIN_POINTS`].
     fn fast(n: usize) -> Candidates {
-        if n > SMALL_MAX_POINTS {
+        if n >= INCREMENTAL_MIN_POINTS {
             Candidates::Incremental
         } else {
             Candidates::Quick
         }
     }
 }
+
+/// From this many points the chains evaluate incrementally. Below, the quick evaluation with the
+/// small sets' kernel is as fast: one chain of 20,000 evaluations from a `cmj` start took
+/// 0.98–1.04 times as long incrementally at 48 and 56 points, 0.93 at 60, 0.78 at 64
+/// (docs/benchmarks.md, "Kept pencil orders").
+const INCREMENTAL_MIN_POINTS: usize = 57;
 
 /// One annealing chain on an exact measure from `start` (whole orbits of `orbits`), moving the
 /// orbits' representatives: the best set, its value and the evaluations spent. The schedule
@@ -796,7 +821,11 @@ fn anneal(
     debug_assert!(!quick || measure == Measure::HalfPlane);
     let mut rng = Rng::new(seed);
     let mut evaluator = Evaluator::new();
-    let mut incremental = (candidates == Candidates::Incremental).then(Incremental::new);
+    let mut incremental = match candidates {
+        Candidates::Incremental => Some(Incremental::new()),
+        Candidates::IncrementalFromKeys => Some(Incremental::keys_only()),
+        _ => None,
+    };
     // The value, aimed moves and witness points of a set that becomes the current one.
     let evaluate_current =
         |points: &[Point], evaluator: &mut Evaluator, incremental: &mut Option<Incremental>| match incremental.as_mut()
@@ -1176,8 +1205,9 @@ mod tests {
             let start = orbits.expand(&orbits.fold(generate(Kind::Cmj, n, 2).unwrap().points()));
             let run =
                 |candidates| anneal(&start, &orbits, budget, 5, Measure::HalfPlane, 0.0, candidates, &Quiet).unwrap();
-            let (quick, incremental) = (run(Candidates::Quick), run(Candidates::Incremental));
-            assert_eq!(incremental, quick, "n = {n}, {symmetry}");
+            let quick = run(Candidates::Quick);
+            assert_eq!(run(Candidates::Incremental), quick, "n = {n}, {symmetry}");
+            assert_eq!(run(Candidates::IncrementalFromKeys), quick, "n = {n}, {symmetry}: spans cut from keys");
             assert!(quick.1 < Evaluator::new().evaluate_valid(&start).value, "n = {n}: the chain improved its start");
         }
     }
