@@ -160,7 +160,7 @@ impl Incremental {
     }
 
     /// The candidate `points`: the current set with the points at the caller's indices `moved`
-    /// replaced (a valid sample set of the same size). `None` when the annealing rejects it: a line
+    /// (distinct) replaced (a valid sample set of the same size). `None` when the annealing rejects it: a line
     /// evaluated from one of the points `first` has a float value above `bound` (as
     /// [`Evaluator::evaluate_valid_unless_above`] decides), or its exact value is above `bound`.
     /// Otherwise its discrepancy, [`Evaluator::evaluate_valid`]'s bit for bit, and the candidate
@@ -173,6 +173,7 @@ impl Incremental {
         first: &[Point],
     ) -> Option<Discrepancy> {
         debug_assert_eq!(points.len(), self.points.len());
+        debug_assert!(moved.iter().enumerate().all(|(a, k)| !moved[..a].contains(k)), "distinct moves: {moved:?}");
         if !self.cached || !self.prepare(points) {
             // Coincident points, now or before: the ordinary evaluation, and a cache built from
             // scratch on a keep.
