@@ -1324,17 +1324,23 @@ pub(crate) fn sweep_spans(
     spans: &[(u64, u64)],
 ) -> bool {
     assert!(d.len() + 6 <= INDEX as usize, "at most 2^30 distinct points");
+    if cut_spans(d, weights, i, spans, scratch).is_none() {
+        return false;
+    }
+    sweep_cuts(d, weights, i, regular, scratch, best);
+    true
+}
+
+/// The `i`-th centre's entries filled and its spans cut by [`keep_spans`] into the scratch's
+/// `unsorted` and `span_cuts`; how many entries the centre has, or `None` for an uncertified cut.
+fn cut_spans(d: &Distinct, weights: &[u32], i: usize, spans: &[(u64, u64)], scratch: &mut Scratch) -> Option<usize> {
     let partners = boundary_partners(d.points[i]);
     let entries = d.len() - 1 + partners.as_slice().len();
     let Scratch { unsorted, filled, span_cuts, span_columns, .. } = scratch;
     grow(filled, entries);
     grow(unsorted, entries);
     fill_entries(d, i, partners.as_slice(), &mut filled[..entries]);
-    if !keep_spans(&filled[..entries], weights, spans, unsorted, span_columns, span_cuts) {
-        return false;
-    }
-    sweep_cuts(d, weights, i, regular, scratch, best);
-    true
+    keep_spans(&filled[..entries], weights, spans, unsorted, span_columns, span_cuts).then_some(entries)
 }
 
 /// The `i`-th centre's entry for a point (`index < m`) or partner (`index = m + p`): its key,
@@ -1395,14 +1401,8 @@ pub(crate) fn cut_from_keys(
     spans: &[(u64, u64)],
     scratch: &mut Scratch,
 ) -> Option<(Vec<u64>, Vec<SpanCut>)> {
-    let partners = boundary_partners(d.points[i]);
-    let entries = d.len() - 1 + partners.as_slice().len();
-    let Scratch { unsorted, filled, span_cuts, span_columns, .. } = scratch;
-    grow(filled, entries);
-    grow(unsorted, entries);
-    fill_entries(d, i, partners.as_slice(), &mut filled[..entries]);
-    keep_spans(&filled[..entries], weights, spans, unsorted, span_columns, span_cuts)
-        .then(|| (unsorted[..entries].to_vec(), span_cuts.clone()))
+    let entries = cut_spans(d, weights, i, spans, scratch)?;
+    Some((scratch.unsorted[..entries].to_vec(), scratch.span_cuts.clone()))
 }
 
 /// One span of [`keep_spans`]: where its entries start in the output, how many, and the weight

@@ -450,22 +450,8 @@ fn merge_spans(spans: &mut Vec<(u64, u64)>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::discrepancy::test_sets::start;
     use crate::sampling::rng::Rng;
-
-    /// The kinds of sets the annealing meets, and the degenerate ones it may: random points,
-    /// a lattice with its collinear rows (and points on the pixel's edges), and a set with
-    /// coincident points.
-    fn start(kind: u64, n: usize, rng: &mut Rng) -> Vec<Point> {
-        (0..n)
-            .map(|k| match kind {
-                0 => Point::new(rng.unit(), rng.unit()),
-                // Rows of nine on the edges and between them, shifted up for every 81 points.
-                1 => Point::new((k % 9) as f64 / 8.0, (((k / 9) % 9) as f64 * 7.5 + (k / 81) as f64) / 64.0),
-                _ if k % 7 == 3 => Point::new(0.25, 0.75),
-                _ => Point::new(rng.unit(), rng.unit()),
-            })
-            .collect()
-    }
 
     /// `free` and its turns by one, two and three quarters about the pixel's centre.
     fn quarter_turns(free: &[Point]) -> Vec<Point> {

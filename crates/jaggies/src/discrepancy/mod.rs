@@ -44,6 +44,8 @@ pub mod partial;
 pub(crate) mod pencil_orders;
 pub(crate) mod small;
 pub mod sweep;
+#[cfg(test)]
+mod test_sets;
 
 use crate::construct::area_left_of;
 use crate::error::Error;

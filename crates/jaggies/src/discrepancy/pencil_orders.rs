@@ -331,28 +331,10 @@ impl PencilOrders {
 mod tests {
     use super::*;
     use crate::discrepancy::angular::{cut_from_keys, fill_weights_with_partners, Scratch};
+    use crate::discrepancy::test_sets::start;
     use crate::predicates::lex_key;
     use crate::sample_set::Distinct;
     use crate::sampling::rng::Rng;
-
-    /// Random points, a lattice with collinear rows and points on the pixel's edges, or random
-    /// points with some on the edges.
-    fn start(kind: u64, n: usize, rng: &mut Rng) -> Vec<Point> {
-        (0..n)
-            .map(|k| match kind {
-                0 => Point::new(rng.unit(), rng.unit()),
-                1 => Point::new((k % 7) as f64 / 6.0, (((k / 7) % 13) as f64 * 5.0 + (k % 3) as f64) / 64.0),
-                2 if k % 4 == 0 => Point::new(0.0, rng.unit()),
-                2 => Point::new(rng.unit(), rng.unit()),
-                // Triples whose directions from the first are a few key units apart.
-                _ => {
-                    let (a, b) = (Point::new(0.3, 0.2 + 0.01 * (k / 3) as f64), Point::new(0.8, 0.6));
-                    let offset = [0.0, 2e-10, 7e-10][k % 3] + 1e-3 * (k / 3) as f64;
-                    Point::new(b.x - offset * (b.y - a.y), b.y + offset * (b.x - a.x))
-                }
-            })
-            .collect()
-    }
 
     /// A move: anywhere, a little, along a lattice line, onto an edge, or next to another point
     /// (its keys a unit or two from that point's).
@@ -429,10 +411,10 @@ mod tests {
     #[test]
     fn a_cut_from_the_kept_orders_is_the_cut_from_fresh_keys() {
         let (mut cuts_compared, mut refused) = (0, 0);
-        for seed in 0..24u64 {
+        for seed in 0..30u64 {
             let mut rng = Rng::new(seed);
-            let n = [9, 30, 64, 100][seed as usize / 4 % 4];
-            let mut current = start(seed % 4, n, &mut rng);
+            let n = [9, 30, 64, 100][seed as usize / 5 % 4];
+            let mut current = start(seed % 5, n, &mut rng);
             current.sort_unstable_by_key(|&p| lex_key(p));
             current.dedup();
             let n = current.len();
