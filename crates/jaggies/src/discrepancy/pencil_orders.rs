@@ -25,12 +25,15 @@
 //! and new entries. The certification needs to know whether the keys `from − 1`, `from`, `to` and
 //! `to + 1` occur: each is a run next to one of the two binary searches' results, walked while the
 //! key repeats (moved points' old entries do not count). A commit ([`PencilOrders::commit`])
-//! rebuilds the moved points' orders (`O(m log m)` each) and merges every other order with the
-//! moved points' new entries, skipping their old ones (`O(m)` each).
+//! rebuilds the moved points' orders (`O(m log m)` each) and, in every other order, slides each
+//! moved point's entry from its old place to its new one, fixing the prefix sums on the way: one
+//! step of an insertion sort, as short as the move late in an annealing. (A first version merged
+//! every order anew, `O(m)` each: 46% of a 256-point chain.)
 //!
 //! *Complexity.* `O(m²)` memory: `12 (m + 6)` bytes per point, 0.8 MB at 256 points; used up to
 //! [`SORTED_MAX_POINTS`] (12.6 MB), and above it the incremental evaluation cuts from the keys.
-//! A cut is `O(s log m + kept + k·s)` for `s` spans and `k` moved points, a commit `O(m² + k·m log m)`.
+//! A cut is `O(s log m + kept + k·s)` for `s` spans and `k` moved points; a commit is
+//! `O(k·m (log m + d) + k·m log m)`, `d` the slides' length (`O(m)` only when a side changes).
 //!
 //! *Invariant* (`PencilOrders::validate`, run after each commit in the tests): every order is the
 //! one a fresh build of the current set gives, up to the order of equal keys.
