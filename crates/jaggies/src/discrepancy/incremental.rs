@@ -146,7 +146,8 @@ impl Incremental {
             return false;
         }
         if self.ordered {
-            self.orders.build(points);
+            // Memory refused: the spans are cut from the keys, as past the cap.
+            self.ordered = self.orders.build(points);
         }
         self.regular = coordinates_are_regular(&self.distinct.points);
         let mut maxima = std::mem::take(&mut self.maxima);

@@ -31,7 +31,8 @@
 //! every order anew, `O(m)` each: 46% of a 256-point chain.)
 //!
 //! *Complexity.* `O(m²)` memory: `12 (m + 6)` bytes per point, 0.8 MB at 256 points; used up to
-//! [`SORTED_MAX_POINTS`] (12.6 MB), and above it the incremental evaluation cuts from the keys.
+//! [`SORTED_MAX_POINTS`] (12.6 MB). Above it, or when that memory is refused (`try_reserve`), the
+//! incremental evaluation cuts from the keys.
 //! A cut is `O(s log m + kept + k·s)` for `s` spans and `k` moved points; a commit is
 //! `O(k·m (log m + d) + k·m log m)`, `d` the slides' length (`O(m)` only when a side changes).
 //!
@@ -89,24 +90,33 @@ fn tag(number: usize, after: bool) -> u32 {
 }
 
 impl PencilOrders {
-    /// The orders of `points` (distinct; at most [`SORTED_MAX_POINTS`]).
-    pub(crate) fn build(&mut self, points: &[Point]) {
+    /// The orders of `points` (distinct; at most [`SORTED_MAX_POINTS`]); false, with nothing
+    /// built, when their memory cannot be allocated (then the caller cuts from the keys).
+    pub(crate) fn build(&mut self, points: &[Point]) -> bool {
         let n = points.len();
         debug_assert!(n <= SORTED_MAX_POINTS);
         self.stride = n + 5;
+        let entries = n * self.stride;
+        self.keys.clear();
+        self.tags.clear();
+        self.prefix.clear();
+        if self.keys.try_reserve_exact(entries).is_err()
+            || self.tags.try_reserve_exact(entries).is_err()
+            || self.prefix.try_reserve_exact(entries + n).is_err()
+        {
+            return false;
+        }
         self.lens.clear();
         self.lens.resize(n, 0);
-        self.keys.clear();
-        self.keys.resize(n * self.stride, 0);
-        self.tags.clear();
-        self.tags.resize(n * self.stride, 0);
-        self.prefix.clear();
-        self.prefix.resize(n * (self.stride + 1), 0);
+        self.keys.resize(entries, 0);
+        self.tags.resize(entries, 0);
+        self.prefix.resize(entries + n, 0);
         self.after_total.clear();
         self.after_total.resize(n, 0);
         for k in 0..n {
             self.build_row(points, k);
         }
+        true
     }
 
     /// Rebuilds point `k`'s order from scratch.
@@ -301,7 +311,7 @@ impl PencilOrders {
     #[cfg(test)]
     pub(crate) fn validate(&self, points: &[Point]) -> Result<(), String> {
         let mut fresh = PencilOrders::default();
-        fresh.build(points);
+        assert!(fresh.build(points), "the test's orders fit in memory");
         for k in 0..points.len() {
             let row = |o: &PencilOrders| {
                 let start = k * o.stride;
@@ -424,7 +434,7 @@ mod tests {
             // The keys assume points of the pixel (checked only in debug builds).
             assert!(crate::sample_set::SampleSet::new(current.clone()).is_ok(), "seed {seed}: {current:?}");
             let mut orders = PencilOrders::default();
-            orders.build(&current);
+            assert!(orders.build(&current));
             orders.validate(&current).unwrap();
             let mut scratch = Scratch::default();
             for step in 0..30 {
