@@ -54,10 +54,10 @@
 //! and the witness keys are those of whole sweeps of the current set.
 
 use super::angular::{self, Scratch};
-use super::pencil_orders::{MovedEntry, PencilOrders, SORTED_MAX_POINTS};
-use super::{boundary_partners, fractions, Best, Contender, Discrepancy, Evaluator, CONTENDER_MARGIN};
+use super::pencil_orders::{key_and_side, MovedEntry, PencilOrders, SORTED_MAX_POINTS};
+use super::{fractions, Best, Contender, Discrepancy, Evaluator, CONTENDER_MARGIN};
 use crate::construct::fast::coordinates_are_regular;
-use crate::predicates::{lex_key, pencil_half, pencil_key, Point, Sign};
+use crate::predicates::{lex_key, Point};
 use crate::sample_set::Distinct;
 
 /// No line evaluated from a centre (the lexicographically last point off the pixel's edges).
@@ -304,16 +304,12 @@ impl Incremental {
             if from == centre || to == centre {
                 return self.whole_sweep(i, regular);
             }
-            let (key_from, after_from) = key_and_side(centre, from);
-            let (key_to, after_to) = key_and_side(centre, to);
-            self.moved_entries.push(MovedEntry {
-                index: s,
-                from: (key_from as u32, after_from),
-                to: (key_to as u32, after_to),
-            });
+            let entry = MovedEntry { index: s, from: key_and_side(centre, from), to: key_and_side(centre, to) };
+            self.moved_entries.push(entry);
             // Exact keys are within half a unit of the computed ones: the spans are widened by one.
+            let (key_from, key_to) = (u64::from(entry.from.0), u64::from(entry.to.0));
             let (low, high) = (key_from.min(key_to), key_from.max(key_to));
-            if after_from == after_to {
+            if entry.from.1 == entry.to.1 {
                 // The lines between the two directions change sides.
                 self.spans.push((low.saturating_sub(1), high + 1));
             } else {
@@ -334,9 +330,9 @@ impl Incremental {
         let mut best = Best::seeded(&self.fractions, cached.0, contenders);
         let spans = std::mem::take(&mut self.spans);
         let certified = if self.ordered {
-            // The same cut as `sweep_spans` makes from the keys, from the kept orders.
-            let entries = self.distinct.len() - 1 + boundary_partners(centre).as_slice().len();
-            let (out, cuts) = self.scratch.span_buffers(entries);
+            // The same cut as `sweep_spans` makes from the keys, from the kept orders, into room
+            // for every entry (the other points and at most six partners).
+            let (out, cuts) = self.scratch.span_buffers(self.distinct.len() + 5);
             let certified = self.orders.cut(k, &self.moved_entries, &self.moved, &self.position, &spans, out, cuts);
             if certified {
                 angular::sweep_cuts(&self.distinct, &self.weights, i, regular, &mut self.scratch, &mut best);
@@ -421,16 +417,10 @@ fn maximum_of(centre: Point, best: Best, seed: (f64, u64)) -> ((f64, u64), Vec<C
     (maximum, contenders)
 }
 
-/// The key of the line from `centre` through `q` and whether `q` is lexicographically after it.
-fn key_and_side(centre: Point, q: Point) -> (u64, bool) {
-    let half = pencil_half(centre, q);
-    (pencil_key(centre, q, half) as u64, half == Sign::Positive)
-}
-
 /// The key, seen from `centre`, of a contender's line through it.
 fn line_key(centre: Point, line: &Contender) -> u64 {
     let other = if line.a == centre { line.b } else { line.a };
-    key_and_side(centre, other).0
+    u64::from(key_and_side(centre, other).0)
 }
 
 /// Sorts `spans` and merges those that overlap or nearly touch (the cuts need two units apart).

@@ -79,8 +79,8 @@ pub(crate) struct PencilOrders {
     row: Vec<(u32, u32)>,
 }
 
-/// The key of `q` seen from `centre`, and whether `q` is lexicographically after it.
-fn key_and_side(centre: Point, q: Point) -> (u32, bool) {
+/// The key of the line from `centre` through `q`, and whether `q` is lexicographically after it.
+pub(crate) fn key_and_side(centre: Point, q: Point) -> (u32, bool) {
     let half = pencil_half(centre, q);
     (pencil_key(centre, q, half), half == Sign::Positive)
 }

@@ -67,8 +67,8 @@
 //! evaluation (per thread) when their progress asks.
 //!
 //! *Complexity.* `O(E · n² log n)` for `E` evaluations: a search is the discrepancy's inner loop.
-//! The incremental evaluation brings a candidate that moves `k` points to about `O(k·n²)`, with
-//! a small constant.
+//! The incremental evaluation brings a candidate that moves `k` points to about `O(k·n log n)`
+//! (`O(k·n²)` with a small constant past 1,024 points, where the pencils' orders are not kept).
 
 mod minimax;
 pub mod progressive;
@@ -789,8 +789,8 @@ impl Candidates {
 }
 
 /// From this many points the chains evaluate incrementally. Below, the quick evaluation with the
-/// small sets' kernel is as fast: one chain of 20,000 evaluations from a `cmj` start took
-/// 0.98–1.04 times as long incrementally at 48 and 56 points, 0.93 at 60, 0.78 at 64
+/// small sets' kernel is as fast: one chain of 20,000 evaluations from a `cmj` start took 1.05
+/// times as long incrementally at 32 points, 0.91–1.05 at 48 and 56, 0.93 at 60 and 0.78 at 64
 /// (docs/benchmarks.md, "Kept pencil orders").
 const INCREMENTAL_MIN_POINTS: usize = 57;
 
