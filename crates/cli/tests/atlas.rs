@@ -177,6 +177,71 @@ fn building_only_ever_lowers_an_entry() {
     }
 }
 
+/// `--restarts K` is K builds with the seeds S, S + 1, …: each size ends with the file that the
+/// best of the separate single-seed builds writes (the first of the best, as only a strictly
+/// better run replaces an entry), byte for byte.
+#[test]
+fn restarts_end_with_the_file_of_the_best_single_seed_build() {
+    let campaign = temporary_atlas("restarts");
+    let o = jaggies(
+        &[
+            "atlas",
+            "build",
+            "--dir",
+            campaign.to_str().unwrap(),
+            "--sizes",
+            "7,10",
+            "--budget",
+            "200",
+            "--seed",
+            "-1",
+            "--restarts",
+            "3",
+        ],
+        "",
+    );
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    for seed in ["-1", "0", "1"] {
+        assert_eq!(out.matches(&format!("(seed {seed}):")).count(), 2, "{out}");
+    }
+    for n in [7usize, 10] {
+        let name = format!("halfplane/n{n:03}.txt");
+        let singles: Vec<String> = ["-1", "0", "1"]
+            .iter()
+            .map(|seed| {
+                let dir = temporary_atlas(&format!("restart-{n}-{seed}"));
+                let o = jaggies(
+                    &[
+                        "atlas",
+                        "build",
+                        "--dir",
+                        dir.to_str().unwrap(),
+                        "--sizes",
+                        &n.to_string(),
+                        "--budget",
+                        "200",
+                        "--seed",
+                        seed,
+                    ],
+                    "",
+                );
+                assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+                let file = std::fs::read_to_string(dir.join(&name)).unwrap();
+                let _ = std::fs::remove_dir_all(&dir);
+                file
+            })
+            .collect();
+        let value = |file: &String| -> f64 { header(file, "value").parse().unwrap() };
+        let best = singles.iter().map(value).fold(f64::INFINITY, f64::min);
+        let first_best = singles.iter().find(|f| value(f) == best).unwrap();
+        assert_eq!(&std::fs::read_to_string(campaign.join(&name)).unwrap(), first_best, "n = {n}");
+    }
+    let o = jaggies(&["atlas", "build", "--dir", campaign.to_str().unwrap(), "--sizes", "7", "--restarts", "0"], "");
+    assert_eq!(o.status.code(), Some(2), "--restarts 0");
+    let _ = std::fs::remove_dir_all(&campaign);
+}
+
 #[test]
 fn render_with_the_atlas_pattern_uses_the_entry() {
     let dir = temporary_atlas("render");

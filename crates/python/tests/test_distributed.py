@@ -269,6 +269,32 @@ def test_an_atlas_build_on_the_cluster_writes_the_command_line_entries(client, c
     assert "--refinement 0" in (plain / "halfplane/n008.txt").read_text()
 
 
+def test_restarts_on_the_cluster_write_the_command_lines_campaign(client, cli, tmp_path):
+    from jaggies import distributed as jd
+
+    ours, theirs = tmp_path / "ours", tmp_path / "theirs"
+    # An entry from seed 0 first: the campaign's run with that seed is skipped, on both sides.
+    jd.atlas_build(str(ours), [10], 200, seed=0, client=client)
+    code, _, err = run_cli(cli, "atlas", "build", "--dir", str(theirs), "--sizes", "10", "--budget", "200", "--seed", "0")
+    assert code == 0, err
+    records = jd.atlas_build(str(ours), [7, 10], 200, seed=-1, restarts=3, client=client)
+    assert [(r["n"], r["seed"]) for r in records] == [(7, -1), (7, 0), (7, 1), (10, -1), (10, 0), (10, 1)]
+    assert records[4]["outcome"] == "skipped"
+    code, out, err = run_cli(
+        cli, "atlas", "build", "--dir", str(theirs), "--sizes", "7,10", "--budget", "200", "--seed", "-1", "--restarts", "3"
+    )
+    assert code == 0, err
+    assert "n010.txt (seed 0): " in out and "already built" in out, out
+    for n in (7, 10):
+        name = f"halfplane/n{n:03d}.txt"
+        assert (ours / name).read_text() == (theirs / name).read_text(), name
+        # Each record's value is the entry's after its run, so the last is the file's.
+        last = [r for r in records if r["n"] == n][-1]
+        assert last["value"] == jaggies._jaggies.atlas_value((ours / name).read_text())
+    with pytest.raises(ValueError, match="restarts: at least one run"):
+        jd.atlas_build(str(ours), [7], 200, restarts=0, client=client)
+
+
 def test_an_atlas_build_replaces_through_a_symlink_keeping_the_mode(client, tmp_path):
     from jaggies import distributed as jd
 

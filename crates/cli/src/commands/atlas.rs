@@ -163,6 +163,11 @@ pub struct BuildArgs {
     pub sizes: Sizes,
     #[command(flatten)]
     pub search: SearchArgs,
+    /// Optimisations per size, with the seeds `--seed`, `--seed` + 1, …: restarts from new starts.
+    /// Each run that beats the entry is written at once, so an interrupted campaign keeps its best
+    /// and resumes with `--seed` at the next seed it printed.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub restarts: u64,
 }
 
 #[derive(clap::Args, Debug)]
@@ -276,37 +281,42 @@ fn progressive(args: &ProgressiveArgs) -> Result<()> {
 }
 
 fn build(args: &BuildArgs) -> Result<()> {
-    let budget = args.search.budget();
-    if budget.evaluations == 0 {
+    let first = args.search.budget();
+    if first.evaluations == 0 {
         return Err(input("--budget: at least one evaluation"));
     }
-    let directory = args.dir.join(budget.measure.name());
+    let directory = args.dir.join(first.measure.name());
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
-    let units = args.sizes.0.len() as u64 * budget.most_evaluations() as u64;
+    let units = args.sizes.0.len() as u64 * args.restarts * first.most_evaluations() as u64;
     let bar = progress::bar(units, "building the atlas");
     let mut lines = String::new();
     for &n in &args.sizes.0 {
         jaggies::sampling::check_points(n)?;
-        bar.set_message(format!("building the atlas: n = {n}"));
-        let path = args.dir.join(file_name(budget.measure, n));
-        let line = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
-            Built::Better { entry, previous } => {
-                OutputFile::prepare(&path)?.write(entry.to_text().as_bytes())?;
-                match previous {
-                    Some(p) => format!("{}: {} (was {p})\n", path.display(), entry.value),
-                    None => format!("{}: {} (new)\n", path.display(), entry.value),
+        let path = args.dir.join(file_name(first.measure, n));
+        for restart in 0..args.restarts {
+            // Seeds print as the signed integers `--seed` takes, so a printed seed can be passed back.
+            let budget = Budget { seed: first.seed.wrapping_add(restart), ..first };
+            let run = if args.restarts > 1 { format!(" (seed {})", budget.seed as i64) } else { String::new() };
+            bar.set_message(format!("building the atlas: n = {n}{run}"));
+            let line = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
+                Built::Better { entry, previous } => {
+                    OutputFile::prepare(&path)?.write(entry.to_text().as_bytes())?;
+                    match previous {
+                        Some(p) => format!("{}{run}: {} (was {p})\n", path.display(), entry.value),
+                        None => format!("{}{run}: {} (new)\n", path.display(), entry.value),
+                    }
                 }
-            }
-            Built::Kept { entry, found } => {
-                format!("{}: {} kept (the search found {found})\n", path.display(), entry.value)
-            }
-            Built::Skipped { entry } => {
-                jaggies::Progress::advance(&bar, budget.most_evaluations() as u64);
-                format!("{}: {} (already built with this budget and seed)\n", path.display(), entry.value)
-            }
-        };
-        bar.println(line.trim_end());
-        lines.push_str(&line);
+                Built::Kept { entry, found } => {
+                    format!("{}{run}: {} kept (the search found {found})\n", path.display(), entry.value)
+                }
+                Built::Skipped { entry } => {
+                    jaggies::Progress::advance(&bar, budget.most_evaluations() as u64);
+                    format!("{}{run}: {} (already built with this budget and seed)\n", path.display(), entry.value)
+                }
+            };
+            bar.println(line.trim_end());
+            lines.push_str(&line);
+        }
     }
     bar.finish_and_clear();
     print(&lines)

@@ -7,8 +7,9 @@ run would, so the value and the witness are the same bit for bit however the wor
 the best of its range (index and value), and the best of those is the single run's choice
 (``jaggies::search::BestOf::best_in``). An optimisation splits by annealing chains, each a task,
 and the best of them in chain order is the single run's result (``jaggies::search::Optimize::chain``).
-An atlas build splits by sizes: each task searches one size as ``jaggies atlas build`` does
-(``jaggies::atlas::Budget::search``), and the client writes the entries that are strictly better.
+An atlas build splits by sizes and seeds (its restarts): each task is one run of one size as
+``jaggies atlas build`` does it (``jaggies::atlas::Budget::search``), and the client takes the runs
+in seed order and writes the entries that are strictly better.
 
 >>> from jaggies import distributed          # doctest: +SKIP
 >>> distributed.discrepancy(points, tasks=8) # a LocalCluster on this machine  # doctest: +SKIP
@@ -33,7 +34,7 @@ from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import Result, _count, _jaggies, _method
+from . import Result, _count, _jaggies, _method, _seed
 
 try:
     from dask.distributed import Client, LocalCluster, as_completed
@@ -247,20 +248,28 @@ def atlas_build(
     measure: str = "halfplane",
     symmetry: str = "auto",
     refinement: int = 200,
+    restarts: int = 1,
     client: Optional[Client] = None,
 ) -> List[Dict[str, Any]]:
-    """``jaggies atlas build --dir DIRECTORY --sizes ... --budget EVALUATIONS``, one task per size.
+    """``jaggies atlas build --dir DIRECTORY --sizes ... --budget EVALUATIONS --restarts K``, one
+    task per size and seed.
 
     Each entry in ``DIRECTORY/MEASURE/nNNN.txt`` is checked exactly first, and every setting for
-    every size, before anything is submitted (``ValueError`` naming the file or the setting). A
-    size whose entry came from this same build is skipped; the others are searched on the cluster,
-    and an entry is written (atomically) only when strictly better than the one there. The files
-    are the command line's, byte for byte. Returns one record per size: ``n``, ``path``,
-    ``outcome`` (``"better"``, ``"kept"`` or ``"skipped"``), ``value`` (the entry's value now) and
-    ``previous``. Interrupting cancels the tasks.
+    every size, before anything is submitted (``ValueError`` naming the file or the setting). The
+    runs of a size use the seeds ``seed``, ``seed + 1``, ... (``restarts`` of them, modulo 2**64 as
+    the command line wraps them). A run that the entry there already came from is skipped; the
+    others are searched on the cluster, all at once, and then taken in seed order: a run replaces
+    the entry only when strictly better, so the files (written atomically) are the command
+    line's, byte for byte, however many machines ran them. Returns one record per run: ``n``,
+    ``seed`` (as the command line prints it), ``path``, ``outcome`` (``"better"``, ``"kept"`` or
+    ``"skipped"``), ``value`` (the entry's value after the run) and ``previous`` (before the
+    campaign). Interrupting cancels the tasks.
     """
     measure = _method(measure)
     refinement = _count("refinement", refinement)
+    if _count("restarts", restarts) == 0:
+        raise ValueError("restarts: at least one run per size")
+    seeds = [(_seed(seed) + r) % 2**64 for r in range(restarts)]
     plans = []
     for n in sizes:
         path = os.path.join(directory, measure, f"n{int(n):03d}.txt")
@@ -275,31 +284,36 @@ def atlas_build(
             pass
         except OSError as e:
             raise ValueError(f"{path}: cannot read: {e.strerror}") from None
-        needed = _jaggies.atlas_plan(int(n), evaluations, seed, measure, symmetry, path, existing, refinement)
+        needed = [_jaggies.atlas_plan(int(n), evaluations, s, measure, symmetry, path, existing, refinement) for s in seeds]
         plans.append((int(n), path, existing, needed))
     records: List[Dict[str, Any]] = []
     with _client(client) as c:
         futures = {
-            n: c.submit(atlas_task, n, evaluations, seed, measure, symmetry, refinement, pure=False)
+            (n, s): c.submit(atlas_task, n, evaluations, s, measure, symmetry, refinement, pure=False)
             for n, _, _, needed in plans
-            if needed
+            for s, run in zip(seeds, needed)
+            if run
         }
         try:
-            found = {n: future.result() for n, future in futures.items()}
+            found = {key: future.result() for key, future in futures.items()}
         except BaseException:
             c.cancel(list(futures.values()))
             raise
     for n, path, existing, needed in plans:
         previous = _jaggies.atlas_value(existing) if existing is not None else None
-        if not needed:
-            records.append({"n": n, "path": path, "outcome": "skipped", "value": previous, "previous": previous})
-            continue
-        text = found[n]
-        if existing is None or _jaggies.atlas_improves(text, existing):
-            _write_atomically(path, text)
-            records.append({"n": n, "path": path, "outcome": "better", "value": _jaggies.atlas_value(text), "previous": previous})
-        else:
-            records.append({"n": n, "path": path, "outcome": "kept", "value": previous, "previous": previous})
+        current = existing
+        for s, run in zip(seeds, needed):
+            record: Dict[str, Any] = {"n": n, "seed": s - 2**64 if s >= 2**63 else s, "path": path, "previous": previous}
+            text = found[(n, s)] if run else None
+            if text is not None and (current is None or _jaggies.atlas_improves(text, current)):
+                current = text
+                record["outcome"] = "better"
+            else:
+                record["outcome"] = "kept" if run else "skipped"
+            record["value"] = _jaggies.atlas_value(current) if current is not None else None
+            records.append(record)
+        if current is not None and current is not existing:
+            _write_atomically(path, current)
     return records
 
 
@@ -331,6 +345,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     atlas.add_argument(
         "--refinement", type=int, default=200, help="most evaluations of the minimax refinement (default 200)"
     )
+    atlas.add_argument("--restarts", type=int, default=1, help="runs per size, seeds SEED, SEED + 1, ... (default 1)")
     args = parser.parse_args(argv)
     if (args.file is None) == (args.atlas is None):
         parser.error("give a sample FILE, or --atlas DIR with --sizes and --budget, and not both")
@@ -348,14 +363,16 @@ def main(argv: Optional[List[str]] = None) -> int:
                     measure=args.measure,
                     symmetry=args.symmetry,
                     refinement=args.refinement,
+                    restarts=args.restarts,
                     client=client,
                 )
                 for r in records:
+                    run = f" (seed {r['seed']})" if args.restarts > 1 else ""
                     if r["outcome"] == "better":
                         was = "" if r["previous"] is None else f" (was {r['previous']!r})"
-                        print(f"{r['path']}: {r['value']!r}{was}")
+                        print(f"{r['path']}{run}: {r['value']!r}{was}")
                     else:
-                        print(f"{r['path']}: {r['value']!r} {r['outcome']}")
+                        print(f"{r['path']}{run}: {r['value']!r} {r['outcome']}")
                 return 0
             try:
                 with open(args.file, encoding="utf-8") as f:
