@@ -236,6 +236,18 @@ fn restarts_end_with_the_file_of_the_best_single_seed_build() {
         let best = singles.iter().map(value).fold(f64::INFINITY, f64::min);
         let first_best = singles.iter().find(|f| value(f) == best).unwrap();
         assert_eq!(&std::fs::read_to_string(campaign.join(&name)).unwrap(), first_best, "n = {n}");
+        // The campaign's summary: the median and the best of what the separate runs reached.
+        let mut reached: Vec<f64> = singles.iter().map(value).collect();
+        reached.sort_by(f64::total_cmp);
+        let summary = out.lines().find(|l| l.contains(&format!("n{n:03}.txt: 3 runs"))).expect("a summary line");
+        let number = |after: &str| -> f64 {
+            let rest = &summary[summary.find(after).unwrap() + after.len()..];
+            rest.split([',', ';', ' ']).next().unwrap().parse().unwrap()
+        };
+        assert_eq!((number("median "), number("best ")), (reached[1], reached[0]), "{summary}");
+        // Seeds print as `--seed` takes them, signed; headers hold them as unsigned.
+        let seed = header(first_best, "seed").parse::<u64>().unwrap() as i64;
+        assert!(summary.ends_with(&format!("(seed {seed})")), "{summary}");
     }
     let o = jaggies(&["atlas", "build", "--dir", campaign.to_str().unwrap(), "--sizes", "7", "--restarts", "0"], "");
     assert_eq!(o.status.code(), Some(2), "--restarts 0");

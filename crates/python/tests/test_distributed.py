@@ -293,6 +293,26 @@ def test_restarts_on_the_cluster_write_the_command_lines_campaign(client, cli, t
         assert last["value"] == jaggies._jaggies.atlas_value((ours / name).read_text())
     with pytest.raises(ValueError, match="restarts: at least one run"):
         jd.atlas_build(str(ours), [7], 200, restarts=0, client=client)
+    # From a shell: the command line's summary of each size's runs, word for word.
+    import subprocess
+    import sys
+
+    shell = tmp_path / "shell"
+    done = subprocess.run(
+        [sys.executable, "-m", "jaggies.distributed", "--atlas", str(shell), "--sizes", "7,10", "--budget", "200"]
+        + ["--seed", "-1", "--restarts", "3", "--scheduler", client.scheduler.address],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    campaign = ["--sizes", "7,10", "--budget", "200", "--seed", "-1", "--restarts", "3"]
+    code, out, err = run_cli(cli, "atlas", "build", "--dir", str(tmp_path / "cli"), *campaign)
+    assert code == 0, err
+
+    def summaries(text):
+        return [line.split(".txt: ", 1)[1] for line in text.splitlines() if " runs, median " in line]
+
+    assert summaries(done.stdout) == summaries(out) and len(summaries(out)) == 2, (done.stdout, out)
 
 
 def test_an_atlas_build_replaces_through_a_symlink_keeping_the_mode(client, tmp_path):

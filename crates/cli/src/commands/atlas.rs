@@ -293,6 +293,9 @@ fn build(args: &BuildArgs) -> Result<()> {
     for &n in &args.sizes.0 {
         jaggies::sampling::check_points(n)?;
         let path = args.dir.join(file_name(first.measure, n));
+        // What each run reached, for the campaign's summary, and the entry after the last run.
+        let mut reached = Vec::new();
+        let mut last = None;
         for restart in 0..args.restarts {
             // Seeds print as the signed integers `--seed` takes, so a printed seed can be passed back.
             let budget = Budget { seed: first.seed.wrapping_add(restart), ..first };
@@ -301,25 +304,60 @@ fn build(args: &BuildArgs) -> Result<()> {
             let line = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
                 Built::Better { entry, previous } => {
                     OutputFile::prepare(&path)?.write(entry.to_text().as_bytes())?;
-                    match previous {
+                    reached.push(entry.value);
+                    let line = match previous {
                         Some(p) => format!("{}{run}: {} (was {p})\n", path.display(), entry.value),
                         None => format!("{}{run}: {} (new)\n", path.display(), entry.value),
-                    }
+                    };
+                    last = Some(entry);
+                    line
                 }
                 Built::Kept { entry, found } => {
-                    format!("{}{run}: {} kept (the search found {found})\n", path.display(), entry.value)
+                    reached.push(found);
+                    let line = format!("{}{run}: {} kept (the search found {found})\n", path.display(), entry.value);
+                    last = Some(entry);
+                    line
                 }
                 Built::Skipped { entry } => {
                     jaggies::Progress::advance(&bar, budget.most_evaluations() as u64);
-                    format!("{}{run}: {} (already built with this budget and seed)\n", path.display(), entry.value)
+                    // The entry is this run's result: the same budget and seed give the same set.
+                    reached.push(entry.value);
+                    let line =
+                        format!("{}{run}: {} (already built with this budget and seed)\n", path.display(), entry.value);
+                    last = Some(entry);
+                    line
                 }
             };
+            bar.println(line.trim_end());
+            lines.push_str(&line);
+        }
+        if let (true, Some(entry)) = (args.restarts > 1, last) {
+            reached.sort_by(f64::total_cmp);
+            let line = format!(
+                "{}: {} runs, median {}, best {}; the entry is {} (seed {})\n",
+                path.display(),
+                reached.len(),
+                median(&reached),
+                reached[0],
+                entry.value,
+                entry.seed as i64
+            );
             bar.println(line.trim_end());
             lines.push_str(&line);
         }
     }
     bar.finish_and_clear();
     print(&lines)
+}
+
+/// The median of sorted values: the middle one, or the mean of the middle two.
+fn median(sorted: &[f64]) -> f64 {
+    let half = sorted.len() / 2;
+    if sorted.len() % 2 == 1 {
+        sorted[half]
+    } else {
+        (sorted[half - 1] + sorted[half]) / 2.0
+    }
 }
 
 fn check(args: &CheckArgs) -> Result<()> {

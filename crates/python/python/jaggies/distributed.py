@@ -262,8 +262,8 @@ def atlas_build(
     the entry only when strictly better, so the files (written atomically) are the command
     line's, byte for byte, however many machines ran them. Returns one record per run: ``n``,
     ``seed`` (as the command line prints it), ``path``, ``outcome`` (``"better"``, ``"kept"`` or
-    ``"skipped"``), ``value`` (the entry's value after the run) and ``previous`` (before the
-    campaign). Interrupting cancels the tasks.
+    ``"skipped"``), ``found`` (the run's own value), ``value`` (the entry's value after the run)
+    and ``previous`` (before the campaign). Interrupting cancels the tasks.
     """
     measure = _method(measure)
     refinement = _count("refinement", refinement)
@@ -305,6 +305,10 @@ def atlas_build(
         for s, run in zip(seeds, needed):
             record: Dict[str, Any] = {"n": n, "seed": s - 2**64 if s >= 2**63 else s, "path": path, "previous": previous}
             text = found[(n, s)] if run else None
+            # A run is skipped only for the entry it made: the same budget and seed give the same set.
+            made = text if text is not None else existing
+            assert made is not None
+            record["found"] = _jaggies.atlas_value(made)
             if text is not None and (current is None or _jaggies.atlas_improves(text, current)):
                 current = text
                 record["outcome"] = "better"
@@ -315,6 +319,19 @@ def atlas_build(
         if current is not None and current is not existing:
             _write_atomically(path, current)
     return records
+
+
+def _campaign_summary(runs: List[Dict[str, Any]]) -> str:
+    """``jaggies atlas build --restarts``'s last line for a size: its runs' median and best, and
+    the entry after them with its seed (signed, as ``--seed`` takes it)."""
+    reached = sorted(r["found"] for r in runs)
+    half = len(reached) // 2
+    median = reached[half] if len(reached) % 2 else (reached[half - 1] + reached[half]) / 2
+    path = runs[-1]["path"]
+    with open(path, encoding="utf-8") as f:
+        seed = next(int(line.split(":", 1)[1]) for line in f if line.startswith("# seed:"))
+    seed = seed - 2**64 if seed >= 2**63 else seed
+    return f"{path}: {len(reached)} runs, median {median!r}, best {reached[0]!r}; the entry is {runs[-1]['value']!r} (seed {seed})"
 
 
 def _sizes(text: str) -> List[int]:
@@ -373,6 +390,9 @@ def main(argv: Optional[List[str]] = None) -> int:
                         print(f"{r['path']}{run}: {r['value']!r}{was}")
                     else:
                         print(f"{r['path']}{run}: {r['value']!r} {r['outcome']}")
+                if args.restarts > 1:
+                    for n in dict.fromkeys(r["n"] for r in records):
+                        print(_campaign_summary([r for r in records if r["n"] == n]))
                 return 0
             try:
                 with open(args.file, encoding="utf-8") as f:
