@@ -254,6 +254,78 @@ fn restarts_end_with_the_file_of_the_best_single_seed_build() {
     let _ = std::fs::remove_dir_all(&campaign);
 }
 
+/// The points of a sample-set text (comments skipped), as `x y` pairs.
+fn points_of(text: &str) -> Vec<(f64, f64)> {
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| {
+            let mut xy = l.split_whitespace().map(|v| v.parse::<f64>().unwrap());
+            (xy.next().unwrap(), xy.next().unwrap())
+        })
+        .collect()
+}
+
+/// `--start split` is `jaggies optimize` from the n/4 entry with each point split into four at
+/// `±1/(4√n)` (computed here, not by the library): the same points, then the entry's own claims.
+#[test]
+fn a_split_start_optimises_the_quarter_size_entry_split_in_fours() {
+    let dir = temporary_atlas("split");
+    let d = dir.to_str().unwrap();
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "3", "--budget", "300", "--seed", "1"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let coarse = points_of(&std::fs::read_to_string(dir.join("halfplane/n003.txt")).unwrap());
+    let offset = 1.0 / (4.0 * 12f64.sqrt());
+    let start: String = coarse
+        .iter()
+        .flat_map(|&(x, y)| {
+            [(offset, offset), (-offset, offset), (offset, -offset), (-offset, -offset)]
+                .map(|(dx, dy)| ((x + dx).clamp(0.0, 1.0), (y + dy).clamp(0.0, 1.0)))
+        })
+        .map(|(x, y)| format!("{x:?} {y:?}\n"))
+        .collect();
+    let start_file = dir.join("start.txt");
+    std::fs::write(&start_file, start).unwrap();
+    let optimised = dir.join("optimised.txt");
+    let o = jaggies(
+        &[
+            "optimize",
+            "--start",
+            start_file.to_str().unwrap(),
+            "--evaluations",
+            "400",
+            "--seed",
+            "2",
+            "--out",
+            optimised.to_str().unwrap(),
+        ],
+        "",
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let build = ["atlas", "build", "--dir", d, "--sizes", "12", "--budget", "400", "--seed", "2", "--start", "split"];
+    let o = jaggies(&build, "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let entry = std::fs::read_to_string(dir.join("halfplane/n012.txt")).unwrap();
+    assert_eq!(points_of(&entry), points_of(&std::fs::read_to_string(&optimised).unwrap()));
+    assert!(header(&entry, "method").starts_with("the entry for n/4 points split in fours"), "{entry}");
+    assert!(header(&entry, "command").ends_with("--seed 2 --start split"), "{entry}");
+    assert_eq!(header(&entry, "budget"), "400 evaluations, then at most 200 of minimax refinement");
+    // The same build again is resumed, and the check accepts what it wrote.
+    let o = jaggies(&build, "");
+    assert!(text(&o).0.contains("already built"), "{}", text(&o).0);
+    let o = jaggies(&["atlas", "check", "--dir", d], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    // Without the n/4 entry in the directory, the binary's is split (n = 8: its 2-point entry).
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "8", "--budget", "50", "--start", "split"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    // Sizes a split start cannot serve are refused, naming why.
+    for (sizes, why) in [("10", "divisible by 4"), ("260", "entry for 65 points")] {
+        let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", sizes, "--budget", "50", "--start", "split"], "");
+        assert_eq!(o.status.code(), Some(2), "--sizes {sizes}");
+        assert!(text(&o).1.contains(why), "{}", text(&o).1);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn render_with_the_atlas_pattern_uses_the_entry() {
     let dir = temporary_atlas("render");

@@ -19,7 +19,8 @@
 //! compared exactly for the exact measures, so rebuilding the atlas can only lower it.
 //!
 //! *Building.* [`Budget::search`] makes the entry of one size: the best of [`START_CANDIDATES`]
-//! `cmj` sets, then the optimiser, evaluated afresh, or the grid when that is at least as good.
+//! `cmj` sets (or, with [`Start::Split`], the entry for `n/4` points split in fours), then the
+//! optimiser, evaluated afresh, or the grid when that is at least as good.
 //! It needs nothing but the library, so the command line (`jaggies atlas build`, one size after
 //! another) and a cluster (`jaggies.distributed.atlas_build`, one task per size) build the same
 //! entries, bit for bit.
@@ -265,6 +266,69 @@ impl Entry {
 /// Candidates of the starting best-of-K search of a build.
 pub const START_CANDIDATES: usize = 256;
 
+/// Where an atlas search starts ([`Budget::start`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Start {
+    /// The best of [`START_CANDIDATES`] `cmj` sets drawn with the budget's seed.
+    #[default]
+    Cmj,
+    /// The entry for `n/4` points with each point split into four ([`split`]): a start with the
+    /// coarse optimum's large-scale layout. Over 30 seeds at n = 64 its runs were no better on
+    /// median than the `cmj` starts (docs/benchmarks.md), but one of them made the entry.
+    Split,
+}
+
+impl Start {
+    /// Every start, by name.
+    pub const ALL: [Start; 2] = [Start::Cmj, Start::Split];
+
+    /// The name `jaggies atlas build --start` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Start::Cmj => "cmj",
+            Start::Split => "split",
+        }
+    }
+}
+
+impl fmt::Display for Start {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Start {
+    type Err = Error;
+
+    fn from_str(s: &str) -> Result<Start, Error> {
+        Start::ALL.into_iter().find(|start| start.name() == s).ok_or_else(|| Error::InvalidArgument {
+            name: "start",
+            message: format!("unknown start {s:?}; one of {}", Start::ALL.map(Start::name).join(", ")),
+        })
+    }
+}
+
+/// The set of `4·|coarse|` points that [`Start::Split`] starts from: each point of `coarse`, in
+/// order, becomes the four points `(x ± d, y ± d)` (`+ +`, `− +`, `+ −`, `− −`), clamped to the
+/// pixel, with `d = 1/(4√n)` a quarter of the finer grid's spacing. A set symmetric under a turn
+/// of the square stays so, as the four offsets are.
+///
+/// ```
+/// use jaggies::atlas::split;
+/// use jaggies::Point;
+///
+/// let fine = split(&[Point::new(0.5, 0.5)]);
+/// assert_eq!(fine, [(0.625, 0.625), (0.375, 0.625), (0.625, 0.375), (0.375, 0.375)].map(|(x, y)| Point::new(x, y)));
+/// ```
+pub fn split(coarse: &[Point]) -> Vec<Point> {
+    let d = 1.0 / (4.0 * ((4 * coarse.len()) as f64).sqrt());
+    let clamp = |v: f64| v.clamp(0.0, 1.0);
+    coarse
+        .iter()
+        .flat_map(|p| [(d, d), (-d, d), (d, -d), (-d, -d)].map(|(dx, dy)| Point::new(clamp(p.x + dx), clamp(p.y + dy))))
+        .collect()
+}
+
 /// How an atlas entry is searched for ([`Budget::search`]).
 ///
 /// ```
@@ -279,8 +343,9 @@ pub const START_CANDIDATES: usize = 256;
 ///     measure: Default::default(),
 ///     symmetry: Default::default(),
 ///     refinement: REFINEMENT,
+///     start: Default::default(),
 /// };
-/// let entry = budget.search(8, &Quiet).unwrap();
+/// let entry = budget.search(8, None, &Quiet).unwrap();
 /// assert!(budget.made(&entry));
 /// assert_eq!(entry.verify().unwrap().value(), entry.value);
 /// assert!(entry.value < 0.25);
@@ -298,6 +363,8 @@ pub struct Budget {
     /// The most evaluations of the optimiser's minimax refinement ([`Optimize::refinement`]; the
     /// default is [`crate::search::REFINEMENT`]).
     pub refinement: usize,
+    /// Where the search starts.
+    pub start: Start,
 }
 
 impl Budget {
@@ -311,7 +378,11 @@ impl Budget {
             _ => "simulated annealing, 4 chains".to_string(),
         };
         let refinement = if self.refines() { ", minimax refinement" } else { "" };
-        format!("best of {START_CANDIDATES} cmj, then optimize ({optimiser}{refinement})")
+        let start = match self.start {
+            Start::Cmj => format!("best of {START_CANDIDATES} cmj"),
+            Start::Split => "the entry for n/4 points split in fours".to_string(),
+        };
+        format!("{start}, then optimize ({optimiser}{refinement})")
     }
 
     /// The entry's `budget`: what was spent (at most, for the refinement, which stops when it
@@ -322,7 +393,10 @@ impl Budget {
         } else {
             String::new()
         };
-        format!("{START_CANDIDATES} + {} evaluations{refinement}", self.evaluations)
+        match self.start {
+            Start::Cmj => format!("{START_CANDIDATES} + {} evaluations{refinement}", self.evaluations),
+            Start::Split => format!("{} evaluations{refinement}", self.evaluations),
+        }
     }
 
     /// The options of `jaggies atlas build` that reproduce this budget.
@@ -335,12 +409,20 @@ impl Budget {
             crate::search::REFINEMENT => String::new(),
             r => format!(" --refinement {r}"),
         };
-        format!("--measure {} --budget {} --seed {}{symmetry}{refinement}", self.measure, self.evaluations, self.seed)
+        let start = match self.start {
+            Start::Cmj => String::new(),
+            s => format!(" --start {s}"),
+        };
+        format!(
+            "--measure {} --budget {} --seed {}{symmetry}{refinement}{start}",
+            self.measure, self.evaluations, self.seed
+        )
     }
 
     /// The most evaluations a search spends: the progress it reports for one size.
     pub fn most_evaluations(&self) -> usize {
-        START_CANDIDATES + self.evaluations + if self.refines() { self.refinement } else { 0 }
+        let start = if self.start == Start::Cmj { START_CANDIDATES } else { 0 };
+        start + self.evaluations + if self.refines() { self.refinement } else { 0 }
     }
 
     /// Whether the optimiser refines its best set: the half-plane measure, with a refinement.
@@ -354,25 +436,51 @@ impl Budget {
     }
 
     /// The entry this budget finds for `n` points, its claims a fresh evaluation of its points:
-    /// [`Budget::entry`] of [`Budget::optimised`]. Progress is in evaluations:
-    /// [`START_CANDIDATES`] then the optimiser's.
-    pub fn search(&self, n: usize, progress: &dyn Progress) -> Result<Entry, Error> {
-        self.entry(self.optimised(n, progress)?)
+    /// [`Budget::entry`] of [`Budget::optimised`]. `coarse` is the entry for `n/4` points, which
+    /// a [`Start::Split`] needs (and the other starts ignore). Progress is in evaluations: the
+    /// start's ([`START_CANDIDATES`] for `cmj`), then the optimiser's.
+    pub fn search(&self, n: usize, coarse: Option<&Entry>, progress: &dyn Progress) -> Result<Entry, Error> {
+        self.entry(self.optimised(n, coarse, progress)?)
     }
 
-    /// The optimiser's set for `n` points: the best of [`START_CANDIDATES`] `cmj` sets drawn with
-    /// the budget's seed, optimised with it.
-    pub fn optimised(&self, n: usize, progress: &dyn Progress) -> Result<Vec<Point>, Error> {
-        let start = BestOf {
-            kind: Kind::Cmj,
-            n,
-            candidates: START_CANDIDATES,
-            seed: self.seed,
-            threads: None,
-            measure: self.measure,
+    /// The set the search starts from (see [`Start`]); `coarse` as for [`Budget::search`].
+    pub fn start_set(&self, n: usize, coarse: Option<&Entry>, progress: &dyn Progress) -> Result<SampleSet, Error> {
+        match self.start {
+            Start::Cmj => {
+                let best = BestOf {
+                    kind: Kind::Cmj,
+                    n,
+                    candidates: START_CANDIDATES,
+                    seed: self.seed,
+                    threads: None,
+                    measure: self.measure,
+                }
+                .run(progress)?;
+                Ok(SampleSet::new(best.points)?)
+            }
+            Start::Split => {
+                let refuse = |message: String| Error::InvalidArgument { name: "start", message };
+                if n % 4 != 0 {
+                    return Err(refuse(format!("a split start needs n divisible by 4, not n = {n}")));
+                }
+                match coarse {
+                    Some(entry) if entry.n() == n / 4 && entry.measure == self.measure => {
+                        Ok(SampleSet::new(split(&entry.points))?)
+                    }
+                    _ => Err(refuse(format!(
+                        "a split start for n = {n} needs the {} entry for {} points",
+                        self.measure,
+                        n / 4
+                    ))),
+                }
+            }
         }
-        .run(progress)?;
-        let start = SampleSet::new(start.points)?;
+    }
+
+    /// The optimiser's set for `n` points: [`Budget::start_set`], optimised with the budget's
+    /// seed.
+    pub fn optimised(&self, n: usize, coarse: Option<&Entry>, progress: &dyn Progress) -> Result<Vec<Point>, Error> {
+        let start = self.start_set(n, coarse, progress)?;
         let found = Optimize {
             evaluations: self.evaluations,
             seed: self.seed,

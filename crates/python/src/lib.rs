@@ -864,19 +864,48 @@ fn atlas_budget(
     measure: &str,
     symmetry: &str,
     refinement: usize,
+    start: &str,
 ) -> PyResult<jaggies::atlas::Budget> {
     let optimize = optimizer(evaluations, seed, measure, symmetry, refinement)?;
     jaggies::sampling::check_points(n).map_err(python_error)?;
     optimize.check(n).map_err(python_error)?;
-    Ok(jaggies::atlas::Budget { evaluations, seed, measure: optimize.measure, symmetry: optimize.symmetry, refinement })
+    let start = start.parse::<jaggies::atlas::Start>().map_err(python_error)?;
+    Ok(jaggies::atlas::Budget {
+        evaluations,
+        seed,
+        measure: optimize.measure,
+        symmetry: optimize.symmetry,
+        refinement,
+        start,
+    })
+}
+
+/// The entry a split start splits, from the text of its file `name` (checked exactly), or
+/// `None` for the other starts; a `ValueError` when a split start cannot serve `n`.
+fn atlas_coarse(
+    budget: &jaggies::atlas::Budget,
+    n: usize,
+    name: &str,
+    coarse: Option<&str>,
+) -> PyResult<Option<jaggies::atlas::Entry>> {
+    if budget.start != jaggies::atlas::Start::Split {
+        return Ok(None);
+    }
+    let entry = coarse.map(|text| atlas_entry(name, text)).transpose()?;
+    // The library's own refusals (n not divisible by 4, no entry or the wrong one), before any work.
+    match budget.start_set(n, entry.as_ref(), &jaggies::progress::Quiet) {
+        Ok(_) => Ok(entry),
+        Err(e) => Err(python_error(e)),
+    }
 }
 
 /// Whether an atlas build must search size `n`: false when `existing` (the text of the entry
 /// file `name`, if there is one) came from this same build. The settings are checked for `n`,
 /// and an existing entry must be an entry of this measure and size whose claims hold exactly:
-/// a `ValueError` naming the file and line otherwise.
+/// a `ValueError` naming the file and line otherwise. A split start (`start="split"`) needs
+/// `coarse`, the text of the entry for `n/4` points (checked the same way, named `coarse_name`).
 #[pyfunction]
-#[pyo3(signature = (n, evaluations, seed, measure, symmetry, name, existing=None, refinement=200))]
+#[pyo3(signature = (n, evaluations, seed, measure, symmetry, name, existing=None, refinement=200, start="cmj", coarse=None, coarse_name="coarse entry"))]
 #[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn atlas_plan(
     n: usize,
@@ -887,8 +916,12 @@ fn atlas_plan(
     name: &str,
     existing: Option<&str>,
     refinement: usize,
+    start: &str,
+    coarse: Option<&str>,
+    coarse_name: &str,
 ) -> PyResult<bool> {
-    let budget = atlas_budget(n, evaluations, seed, measure, symmetry, refinement)?;
+    let budget = atlas_budget(n, evaluations, seed, measure, symmetry, refinement, start)?;
+    atlas_coarse(&budget, n, coarse_name, coarse)?;
     let Some(text) = existing else { return Ok(true) };
     let entry = atlas_entry(name, text)?;
     if entry.measure != budget.measure || entry.n() != n {
@@ -912,9 +945,9 @@ fn atlas_entry(name: &str, text: &str) -> PyResult<jaggies::atlas::Entry> {
 
 /// The entry an atlas build finds for `n` points (`jaggies atlas build --sizes n`, bit for bit),
 /// as the text of its file; without the GIL, on `workers` threads (-1 or None: all cores). The entry
-/// never depends on them.
+/// never depends on them. A split start needs `coarse`, as for `atlas_plan`.
 #[pyfunction]
-#[pyo3(signature = (n, evaluations, seed, measure, symmetry, workers, refinement=200))]
+#[pyo3(signature = (n, evaluations, seed, measure, symmetry, workers, refinement=200, start="cmj", coarse=None))]
 #[allow(clippy::too_many_arguments)] // one per keyword of the Python signature
 fn atlas_search(
     py: Python<'_>,
@@ -925,10 +958,14 @@ fn atlas_search(
     symmetry: &str,
     workers: Option<i64>,
     refinement: usize,
+    start: &str,
+    coarse: Option<&str>,
 ) -> PyResult<String> {
-    let budget = atlas_budget(n, evaluations, seed, measure, symmetry, refinement)?;
+    let budget = atlas_budget(n, evaluations, seed, measure, symmetry, refinement, start)?;
+    let coarse = atlas_coarse(&budget, n, "coarse entry", coarse)?;
     let threads = threads(workers)?;
-    let entry = run(py, true, None, |p| jaggies::parallel::with_threads(threads, || budget.search(n, p))?)?;
+    let entry =
+        run(py, true, None, |p| jaggies::parallel::with_threads(threads, || budget.search(n, coarse.as_ref(), p))?)?;
     Ok(entry.to_text())
 }
 

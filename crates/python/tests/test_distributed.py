@@ -315,6 +315,29 @@ def test_restarts_on_the_cluster_write_the_command_lines_campaign(client, cli, t
     assert summaries(done.stdout) == summaries(out) and len(summaries(out)) == 2, (done.stdout, out)
 
 
+def test_a_split_start_on_the_cluster_is_the_command_lines(client, cli, tmp_path):
+    from jaggies import distributed as jd
+
+    ours, theirs = tmp_path / "ours", tmp_path / "theirs"
+    jd.atlas_build(str(ours), [3], 300, seed=1, client=client)
+    records = jd.atlas_build(str(ours), [12], 400, seed=2, start="split", client=client)
+    assert [r["outcome"] for r in records] == ["better"]
+    coarse, split = ["--sizes", "3", "--budget", "300", "--seed", "1"], ["--sizes", "12", "--budget", "400", "--seed", "2"]
+    for args in (coarse, [*split, "--start", "split"]):
+        code, _, err = run_cli(cli, "atlas", "build", "--dir", str(theirs), *args)
+        assert code == 0, err
+    name = "halfplane/n012.txt"
+    assert (ours / name).read_text() == (theirs / name).read_text()
+    assert "--start split" in (ours / name).read_text()
+    # The cluster needs the n/4 entry in the directory, and n divisible by 4; refused up front.
+    with pytest.raises(ValueError, match="needs the halfplane entry for 4 points"):
+        jd.atlas_build(str(tmp_path / "empty"), [16], 50, start="split", client=client)
+    with pytest.raises(ValueError, match="divisible by 4"):
+        jd.atlas_build(str(ours), [10], 50, start="split", client=client)
+    with pytest.raises(ValueError, match="unknown start"):
+        jd.atlas_build(str(ours), [12], 50, start="nope", client=client)
+
+
 def test_an_atlas_build_replaces_through_a_symlink_keeping_the_mode(client, tmp_path):
     from jaggies import distributed as jd
 

@@ -176,18 +176,32 @@ pub enum Built {
 }
 
 /// Builds the entry for `n`: skipped if the entry in `dir` came from the same method, budget and
-/// seed (so a rerun resumes), else searched and compared with it.
+/// seed (so a rerun resumes), else searched and compared with it. A split start splits `dir`'s
+/// entry for `n/4` points, or the binary's where `dir` has none.
 pub fn build(dir: &Path, n: usize, budget: &Budget, progress: &dyn Progress) -> Result<Built, Error> {
     // An entry that is not what it claims is refused, not compared with.
     let existing = verified(read(dir, budget.measure, n), Some(dir), budget.measure, n)?;
     if let Some(entry) = existing.as_ref().filter(|e| budget.made(e)) {
         return Ok(Built::Skipped { entry: entry.clone() });
     }
-    let entry = budget.search(n, progress)?;
+    let coarse = match budget.start {
+        jaggies::atlas::Start::Split if n % 4 == 0 => coarse_entry(dir, budget.measure, n / 4)?,
+        _ => None,
+    };
+    let entry = budget.search(n, coarse.as_ref(), progress)?;
     Ok(match existing {
         Some(previous) if !entry.improves_on(&previous) => Built::Kept { found: entry.value, entry: previous },
         previous => Built::Better { previous: previous.map(|p| p.value), entry },
     })
+}
+
+/// The entry a split start for `4·m` points splits: `dir`'s entry for `m` points, or else the
+/// binary's, verified either way.
+fn coarse_entry(dir: &Path, measure: Measure, m: usize) -> Result<Option<Entry>, Error> {
+    match verified(read(dir, measure, m), Some(dir), measure, m)? {
+        Some(entry) => Ok(Some(entry)),
+        None => verified(embedded(measure, m), None, measure, m),
+    }
 }
 
 /// The generators the atlas is compared with in [`report`]: the grid, and the means of the
@@ -570,7 +584,7 @@ pub fn build_pool(best: &Entry, runs: u64, budget: &Budget, progress: &dyn Progr
     for run in 0..runs {
         let seed = jaggies::sampling::rng::hash(budget.seed, &[0x9001, run]);
         let run_budget = Budget { seed, ..*budget };
-        let points = run_budget.optimised(n, progress)?;
+        let points = run_budget.optimised(n, None, progress)?;
         let entry = run_budget.entry(points.clone())?;
         if entry.improves_on(better.as_ref().unwrap_or(best)) {
             better = Some(entry);

@@ -149,6 +149,7 @@ impl SearchArgs {
             measure: self.measure,
             symmetry: self.symmetry,
             refinement: self.refinement,
+            start: jaggies::atlas::Start::Cmj,
         }
     }
 }
@@ -168,6 +169,16 @@ pub struct BuildArgs {
     /// and resumes with `--seed` at the next seed it printed.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     pub restarts: u64,
+    /// Where each search starts: cmj (the best of 256 `cmj` sets) or split (the entry for n/4
+    /// points, each point split into four; from the atlas directory, else the binary's).
+    #[arg(long, default_value = "cmj", value_parser = start_parser())]
+    pub start: jaggies::atlas::Start,
+}
+
+fn start_parser() -> impl clap::builder::TypedValueParser<Value = jaggies::atlas::Start> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(jaggies::atlas::Start::ALL.map(jaggies::atlas::Start::name))
+        .map(|s| s.parse::<jaggies::atlas::Start>().expect("one of the possible values"))
 }
 
 #[derive(clap::Args, Debug)]
@@ -281,7 +292,7 @@ fn progressive(args: &ProgressiveArgs) -> Result<()> {
 }
 
 fn build(args: &BuildArgs) -> Result<()> {
-    let first = args.search.budget();
+    let first = Budget { start: args.start, ..args.search.budget() };
     if first.evaluations == 0 {
         return Err(input("--budget: at least one evaluation"));
     }

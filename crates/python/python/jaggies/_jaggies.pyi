@@ -152,9 +152,20 @@ def atlas_plan(
     name: str,
     existing: Optional[str] = None,
     refinement: int = 200,
+    start: str = "cmj",
+    coarse: Optional[str] = None,
+    coarse_name: str = "coarse entry",
 ) -> bool: ...
 def atlas_search(
-    n: int, evaluations: int, seed: int, measure: str, symmetry: str, workers: Optional[int], refinement: int = 200
+    n: int,
+    evaluations: int,
+    seed: int,
+    measure: str,
+    symmetry: str,
+    workers: Optional[int],
+    refinement: int = 200,
+    start: str = "cmj",
+    coarse: Optional[str] = None,
 ) -> str: ...
 def atlas_improves(new: str, old: str) -> bool: ...
 def atlas_value(text: str) -> float: ...

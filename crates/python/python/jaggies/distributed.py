@@ -202,9 +202,33 @@ def optimize(
     )
 
 
-def atlas_task(n: int, evaluations: int, seed: int, measure: str, symmetry: str, refinement: int = 200) -> str:
+def atlas_task(
+    n: int,
+    evaluations: int,
+    seed: int,
+    measure: str,
+    symmetry: str,
+    refinement: int = 200,
+    start: str = "cmj",
+    coarse: Optional[str] = None,
+) -> str:
     """One task of a split atlas build: the entry text of size ``n``, on one thread."""
-    return _jaggies.atlas_search(n, evaluations, seed, measure, symmetry, 1, refinement)
+    return _jaggies.atlas_search(n, evaluations, seed, measure, symmetry, 1, refinement, start, coarse)
+
+
+def _read_entry(path: str) -> Optional[str]:
+    """The text of the entry file at ``path``, or ``None`` when there is none; a ``ValueError``
+    when something is there that is not a readable regular file."""
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            # Reading a FIFO would block, and a device is never an entry.
+            raise ValueError(f"{path}: not a regular file")
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except FileNotFoundError:
+        return None
+    except OSError as e:
+        raise ValueError(f"{path}: cannot read: {e.strerror}") from None
 
 
 def _write_atomically(path: str, text: str) -> None:
@@ -249,6 +273,7 @@ def atlas_build(
     symmetry: str = "auto",
     refinement: int = 200,
     restarts: int = 1,
+    start: str = "cmj",
     client: Optional[Client] = None,
 ) -> List[Dict[str, Any]]:
     """``jaggies atlas build --dir DIRECTORY --sizes ... --budget EVALUATIONS --restarts K``, one
@@ -263,7 +288,10 @@ def atlas_build(
     line's, byte for byte, however many machines ran them. Returns one record per run: ``n``,
     ``seed`` (as the command line prints it), ``path``, ``outcome`` (``"better"``, ``"kept"`` or
     ``"skipped"``), ``found`` (the run's own value), ``value`` (the entry's value after the run)
-    and ``previous`` (before the campaign). Interrupting cancels the tasks.
+    and ``previous`` (before the campaign). ``start="split"`` starts from the entry for ``n/4``
+    points in ``DIRECTORY/MEASURE/``, each point split into four (``jaggies atlas build --start
+    split``, which also falls back on the atlas built into it; here the file must be there).
+    Interrupting cancels the tasks.
     """
     measure = _method(measure)
     refinement = _count("refinement", refinement)
@@ -273,24 +301,19 @@ def atlas_build(
     plans = []
     for n in sizes:
         path = os.path.join(directory, measure, f"n{int(n):03d}.txt")
-        existing: Optional[str] = None
-        try:
-            if not stat.S_ISREG(os.stat(path).st_mode):
-                # Reading a FIFO would block, and a device is never an entry.
-                raise ValueError(f"{path}: not a regular file")
-            with open(path, encoding="utf-8") as f:
-                existing = f.read()
-        except FileNotFoundError:
-            pass
-        except OSError as e:
-            raise ValueError(f"{path}: cannot read: {e.strerror}") from None
-        needed = [_jaggies.atlas_plan(int(n), evaluations, s, measure, symmetry, path, existing, refinement) for s in seeds]
-        plans.append((int(n), path, existing, needed))
+        existing = _read_entry(path)
+        coarse_path = os.path.join(directory, measure, f"n{int(n) // 4:03d}.txt")
+        coarse = _read_entry(coarse_path) if start == "split" and int(n) % 4 == 0 else None
+        needed = [
+            _jaggies.atlas_plan(int(n), evaluations, s, measure, symmetry, path, existing, refinement, start, coarse, coarse_path)
+            for s in seeds
+        ]
+        plans.append((int(n), path, existing, coarse, needed))
     records: List[Dict[str, Any]] = []
     with _client(client) as c:
         futures = {
-            (n, s): c.submit(atlas_task, n, evaluations, s, measure, symmetry, refinement, pure=False)
-            for n, _, _, needed in plans
+            (n, s): c.submit(atlas_task, n, evaluations, s, measure, symmetry, refinement, start, coarse, pure=False)
+            for n, _, _, coarse, needed in plans
             for s, run in zip(seeds, needed)
             if run
         }
@@ -299,7 +322,7 @@ def atlas_build(
         except BaseException:
             c.cancel(list(futures.values()))
             raise
-    for n, path, existing, needed in plans:
+    for n, path, existing, _, needed in plans:
         previous = _jaggies.atlas_value(existing) if existing is not None else None
         current = existing
         for s, run in zip(seeds, needed):
@@ -331,7 +354,8 @@ def _campaign_summary(runs: List[Dict[str, Any]]) -> str:
     with open(path, encoding="utf-8") as f:
         seed = next(int(line.split(":", 1)[1]) for line in f if line.startswith("# seed:"))
     seed = seed - 2**64 if seed >= 2**63 else seed
-    return f"{path}: {len(reached)} runs, median {median!r}, best {reached[0]!r}; the entry is {runs[-1]['value']!r} (seed {seed})"
+    entry = runs[-1]["value"]
+    return f"{path}: {len(reached)} runs, median {median!r}, best {reached[0]!r}; the entry is {entry!r} (seed {seed})"
 
 
 def _sizes(text: str) -> List[int]:
@@ -363,6 +387,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         "--refinement", type=int, default=200, help="most evaluations of the minimax refinement (default 200)"
     )
     atlas.add_argument("--restarts", type=int, default=1, help="runs per size, seeds SEED, SEED + 1, ... (default 1)")
+    atlas.add_argument("--start", default="cmj", help="cmj (default) or split: the n/4 entry split in fours")
     args = parser.parse_args(argv)
     if (args.file is None) == (args.atlas is None):
         parser.error("give a sample FILE, or --atlas DIR with --sizes and --budget, and not both")
@@ -381,6 +406,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                     symmetry=args.symmetry,
                     refinement=args.refinement,
                     restarts=args.restarts,
+                    start=args.start,
                     client=client,
                 )
                 for r in records:
