@@ -79,11 +79,9 @@ impl Bar {
         self.0.set_message(what);
     }
 
-    /// A line above the bar (when the bar is hidden, nothing: the caller prints its results).
-    pub fn println(&self, line: &str) {
-        if !self.0.is_hidden() {
-            self.0.println(line);
-        }
+    /// Runs `f` (which prints) with the bar cleared, then draws the bar again below its output.
+    pub fn suspend<R>(&self, f: impl FnOnce() -> R) -> R {
+        self.0.suspend(f)
     }
 }
 

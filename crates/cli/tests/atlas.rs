@@ -254,6 +254,48 @@ fn restarts_end_with_the_file_of_the_best_single_seed_build() {
     let _ = std::fs::remove_dir_all(&campaign);
 }
 
+/// A campaign prints each run's line as the run ends: killed after its first run of a hundred
+/// thousand, it has printed that line, and the entry it wrote is whole.
+#[test]
+fn a_long_campaign_prints_each_run_as_it_ends() {
+    use std::io::BufRead;
+    let dir = temporary_atlas("campaign-log");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_jaggies"))
+        .args([
+            "atlas",
+            "build",
+            "--dir",
+            dir.to_str().unwrap(),
+            "--sizes",
+            "7",
+            "--budget",
+            "200",
+            "--restarts",
+            "100000",
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut stdout = std::io::BufReader::new(child.stdout.take().unwrap());
+    let (sender, receiver) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let _ = stdout.read_line(&mut line);
+        let _ = sender.send(line);
+    });
+    let first = receiver.recv_timeout(std::time::Duration::from_secs(120));
+    let running = child.try_wait().unwrap().is_none();
+    let _ = child.kill();
+    let _ = child.wait();
+    let first = first.expect("a line within two minutes, while the campaign runs");
+    assert!(running, "the campaign was still running when its first line came");
+    assert!(first.contains("n007.txt (seed 0): ") && first.trim_end().ends_with("(new)"), "{first}");
+    let o = jaggies(&["atlas", "check", "--dir", dir.to_str().unwrap()], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 /// The points of a sample-set text (comments skipped), as `x y` pairs.
 fn points_of(text: &str) -> Vec<(f64, f64)> {
     text.lines()

@@ -300,7 +300,6 @@ fn build(args: &BuildArgs) -> Result<()> {
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
     let units = args.sizes.0.len() as u64 * args.restarts * first.most_evaluations() as u64;
     let bar = progress::bar(units, "building the atlas");
-    let mut lines = String::new();
     for &n in &args.sizes.0 {
         jaggies::sampling::check_points(n)?;
         let path = args.dir.join(file_name(first.measure, n));
@@ -339,8 +338,8 @@ fn build(args: &BuildArgs) -> Result<()> {
                     line
                 }
             };
-            bar.println(line.trim_end());
-            lines.push_str(&line);
+            // Each run's line as it ends, so that a long campaign's log is never lost.
+            bar.suspend(|| print(&line))?;
         }
         if let (true, Some(entry)) = (args.restarts > 1, last) {
             reached.sort_by(f64::total_cmp);
@@ -353,12 +352,11 @@ fn build(args: &BuildArgs) -> Result<()> {
                 entry.value,
                 entry.seed as i64
             );
-            bar.println(line.trim_end());
-            lines.push_str(&line);
+            bar.suspend(|| print(&line))?;
         }
     }
     bar.finish_and_clear();
-    print(&lines)
+    Ok(())
 }
 
 /// The median of sorted values: the middle one, or the mean of the middle two.
@@ -488,7 +486,6 @@ fn pool(args: &PoolArgs) -> Result<()> {
     std::fs::create_dir_all(&directory).map_err(|e| input(format!("{}: cannot create: {e}", directory.display())))?;
     let units = args.sizes.0.len() as u64 * args.runs * budget.most_evaluations() as u64;
     let bar = progress::bar(units.max(1), "building the pools");
-    let mut lines = String::new();
     for &n in &args.sizes.0 {
         bar.set_message(format!("building the pools: n = {n}"));
         let best = studies_atlas::read(&args.dir, budget.measure, n)
@@ -522,9 +519,8 @@ fn pool(args: &PoolArgs) -> Result<()> {
             built.pool.members.len(),
             built.pool.best
         ));
-        bar.println(line.trim_end());
-        lines.push_str(&line);
+        bar.suspend(|| print(&line))?;
     }
     bar.finish_and_clear();
-    print(&lines)
+    Ok(())
 }
