@@ -349,6 +349,8 @@ fn a_split_start_optimises_the_quarter_size_entry_split_in_fours() {
     let entry = std::fs::read_to_string(dir.join("halfplane/n012.txt")).unwrap();
     assert_eq!(points_of(&entry), points_of(&std::fs::read_to_string(&optimised).unwrap()));
     assert!(header(&entry, "method").starts_with("the entry for n/4 points split in fours"), "{entry}");
+    let coarse_value = header(&std::fs::read_to_string(dir.join("halfplane/n003.txt")).unwrap(), "value");
+    assert!(header(&entry, "method").ends_with(&format!("; the start split the 3-point entry of value {coarse_value}")));
     assert!(header(&entry, "command").ends_with("--seed 2 --start split"), "{entry}");
     assert_eq!(header(&entry, "budget"), "400 evaluations, then at most 200 of minimax refinement");
     // The same build again is resumed, and the check accepts what it wrote.

@@ -274,7 +274,9 @@ pub enum Start {
     Cmj,
     /// The entry for `n/4` points with each point split into four ([`split`]): a start with the
     /// coarse optimum's large-scale layout. Over 30 seeds at n = 64 its runs were no better on
-    /// median than the `cmj` starts (docs/benchmarks.md), but one of them made the entry.
+    /// median than the `cmj` starts (docs/benchmarks.md), but one of them made the entry. An
+    /// entry's method names the coarse entry it split: its command reproduces it while that
+    /// entry stands.
     Split,
 }
 
@@ -440,7 +442,16 @@ impl Budget {
     /// a [`Start::Split`] needs (and the other starts ignore). Progress is in evaluations: the
     /// start's ([`START_CANDIDATES`] for `cmj`), then the optimiser's.
     pub fn search(&self, n: usize, coarse: Option<&Entry>, progress: &dyn Progress) -> Result<Entry, Error> {
-        self.entry(self.optimised(n, coarse, progress)?)
+        let mut entry = self.entry(self.optimised(n, coarse, progress)?)?;
+        if let (Start::Split, Some(coarse)) = (self.start, coarse) {
+            // The command reproduces the entry only while the coarse entry is this one: say which.
+            entry.method.push_str(&format!(
+                "; the start split the {}-point entry of value {}",
+                coarse.n(),
+                coarse.value
+            ));
+        }
+        Ok(entry)
     }
 
     /// The set the search starts from (see [`Start`]); `coarse` as for [`Budget::search`].
