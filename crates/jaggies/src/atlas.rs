@@ -273,8 +273,9 @@ pub enum Start {
     #[default]
     Cmj,
     /// The entry for `n/4` points with each point split into four ([`split`]): a start with the
-    /// coarse optimum's large-scale layout. Over 30 seeds at n = 64 its runs were no better on
-    /// median than the `cmj` starts (docs/benchmarks.md), but one of them made the entry. An
+    /// coarse optimum's large-scale layout. Over 157 seeds at n = 64 its median was the `cmj`
+    /// starts' (0.0341), but two of its runs were the best two of 680 (0.032984, the entry, and
+    /// 0.033125; docs/benchmarks.md). An
     /// entry's method names the coarse entry it split: its command reproduces it while that
     /// entry stands.
     Split,
