@@ -3,8 +3,9 @@
 //! The entries' format and their check are the library's ([`jaggies::atlas`]); this module finds
 //! them (an atlas directory `<measure>/nNNN.txt`, or the copy embedded at build time from the
 //! repository's `atlas/`), checks them all, and builds new ones: for each size, the best of
-//! [`START_CANDIDATES`] `cmj` sets, then the optimiser with the budget, the result evaluated
-//! afresh, kept only if strictly better than the entry it would replace.
+//! [`START_CANDIDATES`] `cmj` sets (or the entry for n/4 points split in fours), then the
+//! optimiser with the budget, the result evaluated afresh, kept only if strictly better than the
+//! entry it would replace.
 
 use jaggies::atlas::{file_name, Entry, EntryError};
 use jaggies::measures::Measure;
