@@ -311,33 +311,28 @@ fn build(args: &BuildArgs) -> Result<()> {
             let budget = Budget { seed: first.seed.wrapping_add(restart), ..first };
             let run = if args.restarts > 1 { format!(" (seed {})", budget.seed as i64) } else { String::new() };
             bar.set_message(format!("building the atlas: n = {n}{run}"));
-            let line = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
+            // The run's line, the value it reached, and the entry after it.
+            let (line, found, entry) = match studies_atlas::build(&args.dir, n, &budget, &bar)? {
                 Built::Better { entry, previous } => {
                     OutputFile::prepare(&path)?.write(entry.to_text().as_bytes())?;
-                    reached.push(entry.value);
-                    let line = match previous {
-                        Some(p) => format!("{}{run}: {} (was {p})\n", path.display(), entry.value),
-                        None => format!("{}{run}: {} (new)\n", path.display(), entry.value),
-                    };
-                    last = Some(entry);
-                    line
+                    let was = previous.map_or_else(|| "(new)".to_string(), |p| format!("(was {p})"));
+                    (format!("{}{run}: {} {was}\n", path.display(), entry.value), entry.value, entry)
                 }
-                Built::Kept { entry, found } => {
-                    reached.push(found);
-                    let line = format!("{}{run}: {} kept (the search found {found})\n", path.display(), entry.value);
-                    last = Some(entry);
-                    line
-                }
+                Built::Kept { entry, found } => (
+                    format!("{}{run}: {} kept (the search found {found})\n", path.display(), entry.value),
+                    found,
+                    entry,
+                ),
                 Built::Skipped { entry } => {
                     jaggies::Progress::advance(&bar, budget.most_evaluations() as u64);
                     // The entry is this run's result: the same budget and seed give the same set.
-                    reached.push(entry.value);
                     let line =
                         format!("{}{run}: {} (already built with this budget and seed)\n", path.display(), entry.value);
-                    last = Some(entry);
-                    line
+                    (line, entry.value, entry)
                 }
             };
+            reached.push(found);
+            last = Some(entry);
             // Each run's line as it ends, so that a long campaign's log is never lost.
             bar.suspend(|| print(&line))?;
         }

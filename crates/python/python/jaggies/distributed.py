@@ -27,6 +27,7 @@ import contextlib
 import json
 import os
 import stat
+import statistics
 import sys
 import tempfile
 import time
@@ -348,8 +349,7 @@ def _campaign_summary(runs: List[Dict[str, Any]]) -> str:
     """``jaggies atlas build --restarts``'s last line for a size: its runs' median and best, and
     the entry after them with its seed (signed, as ``--seed`` takes it)."""
     reached = sorted(r["found"] for r in runs)
-    half = len(reached) // 2
-    median = reached[half] if len(reached) % 2 else (reached[half - 1] + reached[half]) / 2
+    median = statistics.median(reached)
     path = runs[-1]["path"]
     with open(path, encoding="utf-8") as f:
         seed = next(int(line.split(":", 1)[1]) for line in f if line.startswith("# seed:"))
