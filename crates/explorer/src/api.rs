@@ -144,8 +144,9 @@ async fn best(Body(request): Body<BestRequest>) -> Result<Json<Value>, ApiError>
     let entry = jaggies_studies::atlas::embedded(measure, request.n)
         .ok_or_else(|| {
             bad_request(format!(
-                "n: the atlas has no {measure} entry for n = {} (its sizes: 1 to 64, 81, 100, 128, 144, 196, 256)",
-                request.n
+                "n: the atlas has no {measure} entry for n = {} (its sizes: {})",
+                request.n,
+                jaggies_studies::atlas::describe_sizes(&jaggies_studies::atlas::embedded_sizes(measure))
             ))
         })?
         .map_err(|e| internal(format!("internal error: the built-in atlas entry: {e}")))?;

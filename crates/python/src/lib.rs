@@ -36,7 +36,7 @@ use jaggies::measures::{Measure, Measured, StarDiscrepancy};
 use jaggies::sampling::{generate, layout, Kind};
 use jaggies::search::{candidate_seed, BestOf, Found, Optimize};
 use jaggies::{Discrepancy, Error, Point, Progress, SampleSet};
-use numpy::{PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -986,6 +986,75 @@ fn atlas_improves(new: &str, old: &str) -> PyResult<bool> {
     Ok(new.improves_on(&old))
 }
 
+/// The sizes the built-in atlas has an entry (or, with `pools`, a pool) for under `measure`,
+/// ascending.
+#[pyfunction]
+#[pyo3(signature = (measure="halfplane", pools=false))]
+fn atlas_sizes(measure: &str, pools: bool) -> PyResult<Vec<usize>> {
+    let measure = atlas_measure(measure)?;
+    Ok(if pools { jaggies_atlas_data::pool_sizes(measure) } else { jaggies_atlas_data::sizes(measure) })
+}
+
+/// The built-in atlas entry of `n` points under `measure`, its claims verified afresh (without
+/// the GIL): `(points, result)`, the result a fresh exact evaluation of the points returned.
+#[pyfunction]
+#[pyo3(signature = (n, measure="halfplane"))]
+fn best<'py>(py: Python<'py>, n: usize, measure: &str) -> PyResult<(Bound<'py, PyArray2<f64>>, PyResult_)> {
+    let measure = atlas_measure(measure)?;
+    let entry = jaggies_atlas_data::entry(measure, n).ok_or_else(|| no_atlas_size("entry", measure, n))?;
+    let name = jaggies::atlas::file_name(measure, n);
+    let entry = entry.map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    let start = Instant::now();
+    let measured = py
+        .detach(|| entry.verify())
+        .map_err(|e| InternalError::new_err(format!("the built-in {name} fails its check: {e}")))?;
+    let algorithm = (measure == Measure::HalfPlane).then_some(Options::default().algorithm.name());
+    Ok((points_array(py, &entry.points), PyResult_::of(measured, algorithm, start)))
+}
+
+/// The text of the built-in atlas entry of `n` points under `measure` (its file, as
+/// `jaggies best -n N` prints it), or `None` when the atlas has none: for the cluster's split
+/// start, which falls back on it as the command line does.
+#[pyfunction]
+#[pyo3(signature = (n, measure="halfplane"))]
+fn atlas_text(n: usize, measure: &str) -> PyResult<Option<&'static str>> {
+    let name = jaggies::atlas::file_name(atlas_measure(measure)?, n);
+    Ok(jaggies_atlas_data::files().iter().find(|(file, _)| *file == name).map(|(_, text)| *text))
+}
+
+/// The built-in pool of `n` points under `measure`: a `(k, n, 2)` array of `k` distinct sets,
+/// each within 5% of the entry's value (the test suite checks every one exactly).
+#[pyfunction]
+#[pyo3(signature = (n, measure="halfplane"))]
+fn pool<'py>(py: Python<'py>, n: usize, measure: &str) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let measure = atlas_measure(measure)?;
+    let name = jaggies_atlas_data::pool_file_name(measure, n);
+    let pool = jaggies_atlas_data::pool(measure, n)
+        .ok_or_else(|| no_atlas_size("pool", measure, n))?
+        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    let rows: Vec<Vec<Vec<f64>>> =
+        pool.members.iter().map(|m| m.points.iter().map(|&[x, y]| vec![x, y]).collect()).collect();
+    PyArray3::from_vec3(py, &rows).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
+}
+
+/// `measure` parsed, or a `ValueError` naming the argument.
+fn atlas_measure(measure: &str) -> PyResult<Measure> {
+    measure.parse().map_err(|e| PyValueError::new_err(format!("measure: {e}")))
+}
+
+/// The `ValueError` for a size the built-in atlas lacks, naming the sizes it has.
+fn no_atlas_size(what: &str, measure: Measure, n: usize) -> PyErr {
+    let sizes =
+        if what == "pool" { jaggies_atlas_data::pool_sizes(measure) } else { jaggies_atlas_data::sizes(measure) };
+    if sizes.is_empty() {
+        return PyValueError::new_err(format!("measure: the atlas has no {what} of the {measure} measure"));
+    }
+    PyValueError::new_err(format!(
+        "n: the atlas has no {measure} {what} of {n} points (it has {})",
+        jaggies_atlas_data::describe_sizes(&sizes)
+    ))
+}
+
 /// The exact half-plane discrepancy, reusing its buffers across calls: the fastest way to measure
 /// many small sets from Python (one per thread: a second thread using the same evaluator at the
 /// same time gets an error).
@@ -1260,6 +1329,10 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(atlas_search, m)?,
         wrap_pyfunction!(atlas_improves, m)?,
         wrap_pyfunction!(atlas_value, m)?,
+        wrap_pyfunction!(atlas_sizes, m)?,
+        wrap_pyfunction!(best, m)?,
+        wrap_pyfunction!(atlas_text, m)?,
+        wrap_pyfunction!(pool, m)?,
         wrap_pyfunction!(_panic_for_tests, m)?,
     ] {
         m.add_function(f)?;

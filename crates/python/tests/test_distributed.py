@@ -329,9 +329,18 @@ def test_a_split_start_on_the_cluster_is_the_command_lines(client, cli, tmp_path
     name = "halfplane/n012.txt"
     assert (ours / name).read_text() == (theirs / name).read_text()
     assert "--start split" in (ours / name).read_text()
-    # The cluster needs the n/4 entry in the directory, and n divisible by 4; refused up front.
-    with pytest.raises(ValueError, match="needs the halfplane entry for 4 points"):
-        jd.atlas_build(str(tmp_path / "empty"), [16], 50, start="split", client=client)
+    # Without the n/4 entry in the directory both fall back on the atlas built into them (the
+    # package's and the binary's, made from the same files): the same entry again.
+    jd.atlas_build(str(tmp_path / "ours-empty"), [16], 60, seed=4, start="split", client=client)
+    args = ["--sizes", "16", "--budget", "60", "--seed", "4", "--start", "split"]
+    code, _, err = run_cli(cli, "atlas", "build", "--dir", str(tmp_path / "theirs-empty"), *args)
+    assert code == 0, err
+    name = "halfplane/n016.txt"
+    assert (tmp_path / "ours-empty" / name).read_text() == (tmp_path / "theirs-empty" / name).read_text()
+    assert "the 4-point entry" in (tmp_path / "ours-empty" / name).read_text()
+    # An n/4 the atlas has nowhere, and n not divisible by 4, are refused up front.
+    with pytest.raises(ValueError, match="needs the halfplane entry for 65 points"):
+        jd.atlas_build(str(tmp_path / "empty"), [260], 50, start="split", client=client)
     with pytest.raises(ValueError, match="divisible by 4"):
         jd.atlas_build(str(ours), [10], 50, start="split", client=client)
     with pytest.raises(ValueError, match="unknown start"):

@@ -14,7 +14,12 @@ use jaggies::sampling::{generate, Kind};
 use jaggies::Error;
 use std::path::{Path, PathBuf};
 
-include!(concat!(env!("OUT_DIR"), "/atlas_files.rs"));
+/// The atlas built into the binary (the repository's `atlas/` when it was built): its entries and
+/// pools, and the pools' format.
+pub use jaggies_atlas_data::{
+    describe_sizes, entry as embedded, pool as embedded_pool, pool_file_name, pool_sizes as embedded_pool_sizes,
+    sizes as embedded_sizes, Pool, PoolMember,
+};
 
 /// The sizes the atlas covers: every n from 1 to 64, and the squares and powers of two above.
 pub const SIZES: [usize; 70] = {
@@ -34,12 +39,6 @@ pub const SIZES: [usize; 70] = {
 };
 
 pub use jaggies::atlas::{Budget, START_CANDIDATES};
-
-/// The embedded entry for `measure` and `n`, if the atlas has one.
-pub fn embedded(measure: Measure, n: usize) -> Option<Result<Entry, EntryError>> {
-    let name = file_name(measure, n);
-    EMBEDDED.iter().find(|(file, _)| *file == name).map(|(_, text)| Entry::parse(text))
-}
 
 /// The entry in `dir` for `measure` and `n`: `None` when there is no file.
 pub fn read(dir: &Path, measure: Measure, n: usize) -> Option<Result<Entry, EntryError>> {
@@ -516,38 +515,6 @@ pub const POOL_MEMBERS: usize = 16;
 /// Pools are built for every n up to this.
 pub const POOL_SIZES_UP_TO: usize = 64;
 
-/// One set of a pool, with its exact value and where it came from.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct PoolMember {
-    /// How it was made: `symmetry 3 of the atlas entry`, `symmetry 0 of run 2`.
-    pub origin: String,
-    /// Its value, correctly rounded.
-    pub value: f64,
-    /// Its exact value `p/q` (exact measures).
-    pub exact: Option<String>,
-    /// The points.
-    pub points: Vec<[f64; 2]>,
-}
-
-/// The pool of one size (`pools/<measure>/nNNN.json` in an atlas directory).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Pool {
-    /// Points per set.
-    pub n: usize,
-    /// The measure.
-    pub measure: String,
-    /// The atlas entry's value the members are within [`POOL_WITHIN`] of.
-    pub best: f64,
-    /// The sets.
-    pub members: Vec<PoolMember>,
-}
-
-/// A pool's file name inside an atlas directory.
-pub fn pool_file_name(measure: Measure, n: usize) -> String {
-    format!("pools/{measure}/n{n:03}.json")
-}
-
 fn member(points: Vec<jaggies::Point>, measure: Measure, origin: String) -> Result<(PoolMember, Entry), Error> {
     let entry = Entry::new(points, measure, "", "", 0, "")?;
     let member = PoolMember {
@@ -712,13 +679,4 @@ fn in_order(points: &[[f64; 2]]) -> Vec<[i64; 2]> {
         points.iter().map(|&[x, y]| [(x * scale).round() as i64, (y * scale).round() as i64]).collect();
     sorted.sort_unstable();
     sorted
-}
-
-/// The embedded pool of `measure` and `n`, if there is one.
-pub fn embedded_pool(measure: Measure, n: usize) -> Option<Result<Pool, String>> {
-    let name = pool_file_name(measure, n);
-    EMBEDDED
-        .iter()
-        .find(|(file, _)| *file == name)
-        .map(|(_, text)| serde_json::from_str(text).map_err(|e| e.to_string()))
 }

@@ -222,7 +222,8 @@ fn atlas_entry(n: usize) -> Result<Vec<Point>, Error> {
     let entry = crate::atlas::embedded(jaggies::Measure::HalfPlane, n).ok_or_else(|| Error::InvalidArgument {
         name: "spp",
         message: format!(
-            "the atlas has no entry for {n} samples per pixel (it has 1 to 64, 81, 100, 128, 144, 196, 256)"
+            "the atlas has no entry for {n} samples per pixel (it has {})",
+            crate::atlas::describe_sizes(&crate::atlas::embedded_sizes(jaggies::Measure::HalfPlane))
         ),
     })?;
     let entry = entry.map_err(|e| Error::InvalidArgument { name: "atlas", message: e.to_string() })?;
@@ -233,7 +234,10 @@ fn atlas_entry(n: usize) -> Result<Vec<Point>, Error> {
 fn atlas_pool(n: usize) -> Result<Vec<Vec<Point>>, Error> {
     let pool = crate::atlas::embedded_pool(jaggies::Measure::HalfPlane, n).ok_or_else(|| Error::InvalidArgument {
         name: "spp",
-        message: format!("the atlas has no pool for {n} samples per pixel (pools go up to 64)"),
+        message: format!(
+            "the atlas has no pool for {n} samples per pixel (it has pools of {})",
+            crate::atlas::describe_sizes(&crate::atlas::embedded_pool_sizes(jaggies::Measure::HalfPlane))
+        ),
     })?;
     let pool = pool.map_err(|message| Error::InvalidArgument { name: "atlas", message })?;
     Ok(pool.members.iter().map(|m| m.points.iter().map(|&[x, y]| Point::new(x, y)).collect()).collect())

@@ -391,8 +391,10 @@ pub fn best(args: &BestArgs) -> Result<()> {
             .ok_or_else(|| input(format!("{}: no such entry", dir.join(&name).display())))?,
         None => studies_atlas::embedded(args.measure, args.n).ok_or_else(|| {
             input(format!(
-                "the atlas has no {} entry for n = {} (its sizes: 1 to 64, 81, 100, 128, 144, 196, 256)",
-                args.measure, args.n
+                "the atlas has no {} entry for n = {} (its sizes: {})",
+                args.measure,
+                args.n,
+                studies_atlas::describe_sizes(&studies_atlas::embedded_sizes(args.measure))
             ))
         })?,
     }

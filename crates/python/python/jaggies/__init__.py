@@ -37,6 +37,8 @@ __all__ = [
     "Witness",
     "__version__",
     "algorithms",
+    "atlas_sizes",
+    "best",
     "Spectrum",
     "StarWitness",
     "discrepancy",
@@ -51,6 +53,7 @@ __all__ = [
     "optimize",
     "progressive",
     "plot",
+    "pool",
     "sample",
     "search",
     "spectrum",
@@ -81,9 +84,9 @@ def measures() -> list[str]:
     return _jaggies.measures()
 
 
-def _method(method: str) -> str:
+def _method(method: str, name: str = "method") -> str:
     if not isinstance(method, str):
-        raise TypeError(f"method: expected a measure's name, got {type(method).__name__}")
+        raise TypeError(f"{name}: expected a measure's name, got {type(method).__name__}")
     return _SCIPY_NAMES.get(method, method)
 
 
@@ -410,6 +413,54 @@ def optimize(
         )
     finally:
         close()
+
+
+def atlas_sizes(measure: str = "halfplane", *, pools: bool = False) -> list[int]:
+    """The sizes the atlas built into the package has an entry (with ``pools=True``: a pool)
+    for under ``measure`` (``"halfplane"``, ``"random-edge"``, ``"star"``), ascending.
+
+    Examples
+    --------
+    >>> jaggies.atlas_sizes()[-7:]
+    [64, 81, 100, 128, 144, 196, 256]
+    >>> jaggies.atlas_sizes(pools=True)[-1]
+    64
+    """
+    return list(_jaggies.atlas_sizes(_method(measure, "measure"), bool(pools)))
+
+
+def best(n: int, *, measure: str = "halfplane") -> Tuple[np.ndarray, Result]:
+    """The best known set of ``n`` points under ``measure``, from the atlas built into the
+    package (``jaggies best -n N``): ``(points, result)``.
+
+    The points are the entry's, bit for bit, as the command line prints them; the result is a
+    fresh exact evaluation of them, which must equal the value the entry claims (a mismatch
+    raises ``InternalError``). :func:`atlas_sizes` lists the sizes; any other raises
+    ``ValueError``.
+
+    Examples
+    --------
+    >>> points, result = jaggies.best(16)
+    >>> points.shape, result.value == jaggies.discrepancy(points)
+    ((16, 2), True)
+    """
+    points, result = _jaggies.best(_count("n", n), _method(measure, "measure"))
+    return points, result
+
+
+def pool(n: int, *, measure: str = "halfplane") -> np.ndarray:
+    """The atlas's pool of ``n`` points under ``measure``: a ``(k, n, 2)`` array of ``k``
+    distinct sets, each within 5% of :func:`best`'s value, to give each pixel a different set
+    (``jaggies render --per-pixel pool``). The half-plane pools cover ``n`` up to 64, with at
+    least 16 sets each; other sizes raise ``ValueError``.
+
+    Examples
+    --------
+    >>> sets = jaggies.pool(16)
+    >>> sets.shape[1:], sets.shape[0] >= 16
+    ((16, 2), True)
+    """
+    return _jaggies.pool(_count("n", n), _method(measure, "measure"))
 
 
 def progressive(

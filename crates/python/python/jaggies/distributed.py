@@ -290,8 +290,8 @@ def atlas_build(
     ``seed`` (as the command line prints it), ``path``, ``outcome`` (``"better"``, ``"kept"`` or
     ``"skipped"``), ``found`` (the run's own value), ``value`` (the entry's value after the run)
     and ``previous`` (before the campaign). ``start="split"`` starts from the entry for ``n/4``
-    points in ``DIRECTORY/MEASURE/``, each point split into four (``jaggies atlas build --start
-    split``, which also falls back on the atlas built into it; here the file must be there).
+    points in ``DIRECTORY/MEASURE/`` (else in the atlas built into the package, as the command
+    line falls back on its own), each point split into four (``jaggies atlas build --start split``).
     Interrupting cancels the tasks.
     """
     measure = _method(measure)
@@ -305,6 +305,10 @@ def atlas_build(
         existing = _read_entry(path)
         coarse_path = os.path.join(directory, measure, f"n{int(n) // 4:03d}.txt")
         coarse = _read_entry(coarse_path) if start == "split" and int(n) % 4 == 0 else None
+        if coarse is None and start == "split" and int(n) % 4 == 0:
+            # As the command line: the directory's entry, else the atlas built into the package.
+            coarse = _jaggies.atlas_text(int(n) // 4, measure)
+            coarse_path = f"the atlas built into the package, {measure}/n{int(n) // 4:03d}.txt"
         needed = [
             _jaggies.atlas_plan(int(n), evaluations, s, measure, symmetry, path, existing, refinement, start, coarse, coarse_path)
             for s in seeds

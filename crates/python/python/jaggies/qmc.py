@@ -54,6 +54,7 @@ __all__ = [
     "Poisson",
     "BestOf",
     "Optimized",
+    "Atlas",
     "SEQUENCES",
 ]
 
@@ -85,7 +86,7 @@ class Pattern(_scipy_qmc.QMCEngine):
     def __init__(self, kind: str, d: int = 2, *, seed: Any = None, rng: Any = None) -> None:
         if d != 2:
             raise ValueError(f"d: the Jaggies patterns are two-dimensional, got d = {d}")
-        if kind not in _jaggies.kinds():
+        if kind not in self._kinds():
             raise ValueError(f"kind: unknown pattern '{kind}' (expected one of: {', '.join(_jaggies.kinds())})")
         if seed is not None and rng is not None:
             raise ValueError("seed and rng: give one of them, not both")
@@ -96,6 +97,10 @@ class Pattern(_scipy_qmc.QMCEngine):
         self.seed_ = _seed(given)
         self._draws = 0
         super().__init__(d=2, rng=np.random.default_rng(self.seed_) if _takes_rng() else None, **_seed_kwargs(self.seed_))
+
+    @staticmethod
+    def _kinds() -> list[str]:
+        return _jaggies.kinds()
 
     @property
     def is_sequence(self) -> bool:
@@ -235,3 +240,47 @@ class Optimized(_Searched):
     def _make(self, n: int, seed: int) -> np.ndarray:
         start = _jaggies.sample(self.kind, n, seed)
         return _jaggies.optimize(start, self.evaluations, seed, self.workers, None, self.measure)[0]
+
+
+class Atlas(Pattern):
+    """The atlas's best known sets (``jaggies.best``, ``jaggies.pool``) as an engine: no search,
+    no optimiser, the checked sets built into the package.
+
+    With ``pool=True`` (the default) each ``random(n)`` draw is a member of the pool of ``n``
+    points, draw ``k`` taking member ``candidate_seed(seed, k) mod len(pool)``: a different
+    near-best set for each pixel, as ``jaggies render --per-pixel pool`` gives. Sizes without a
+    pool (past 64), and every draw with ``pool=False``, give the atlas entry itself. Sizes the
+    atlas lacks raise ``ValueError`` naming the sizes it has (``jaggies.atlas_sizes()``).
+
+    >>> engine = Atlas(pool=False)
+    >>> bool(np.array_equal(engine.random(16), jaggies.best(16)[0]))
+    True
+    """
+
+    def __init__(
+        self, d: int = 2, *, pool: bool = True, measure: str = "halfplane", seed: Any = None, rng: Any = None
+    ) -> None:
+        self.measure = measure
+        self.pool = bool(pool)
+        self._sets: dict[int, np.ndarray] = {}
+        super().__init__("atlas", d, seed=seed, rng=rng)
+        # The measure is checked now, not at the first draw.
+        _jaggies.atlas_sizes(measure, False)
+
+    @staticmethod
+    def _kinds() -> list[str]:
+        return ["atlas"]
+
+    @property
+    def is_sequence(self) -> bool:
+        return False
+
+    def _make(self, n: int, seed: int) -> np.ndarray:
+        if n not in self._sets:
+            has_pool = self.pool and n in _jaggies.atlas_sizes(self.measure, True)
+            self._sets[n] = _jaggies.pool(n, self.measure) if has_pool else _jaggies.best(n, self.measure)[0][None]
+        sets = self._sets[n]
+        return sets[seed % len(sets)].copy()
+
+    def __repr__(self) -> str:
+        return f"Atlas(pool={self.pool}, measure='{self.measure}', seed={self.seed_})"

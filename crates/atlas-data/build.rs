@@ -1,6 +1,6 @@
 //! Embeds the repository's atlas (`atlas/<measure>/nNNN.txt` and `atlas/pools/<measure>/nNNN.json`)
-//! in the binary, so that `jaggies best` and `render --pattern atlas` answer without the source
-//! tree. Rebuilt whenever a file of the atlas changes.
+//! in this crate, so that `jaggies best`, `render --pattern atlas` and the Python package's
+//! `jaggies.best` answer without the source tree. Rebuilt whenever a file of the atlas changes.
 
 use std::path::{Path, PathBuf};
 
