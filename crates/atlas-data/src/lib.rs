@@ -95,6 +95,27 @@ pub fn describe_sizes(sizes: &[usize]) -> String {
     }
 }
 
+/// The atlas's half-plane values at sizes `1..=n`, the references of a progressive sequence of
+/// `n` points (`jaggies atlas progressive -n N`, `jaggies.progressive(N)`), or an
+/// [`jaggies::Error::InvalidArgument`] naming `n` when a size has no entry.
+pub fn progressive_references(n: usize) -> Result<Vec<f64>, jaggies::Error> {
+    if n == 0 {
+        return Err(jaggies::Error::InvalidArgument { name: "n", message: "a sequence has at least one point".into() });
+    }
+    (1..=n)
+        .map(|k| match entry(Measure::HalfPlane, k) {
+            Some(Ok(entry)) => Ok(entry.value),
+            _ => Err(jaggies::Error::InvalidArgument {
+                name: "n",
+                message: format!(
+                    "a progressive sequence is measured against the atlas at every size up to n, and the atlas \
+                     has no half-plane entry for {k} (it has every size from 1 to 64)"
+                ),
+            }),
+        })
+        .collect()
+}
+
 /// One set of a pool, with its exact value and where it came from.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PoolMember {

@@ -1022,6 +1022,16 @@ fn atlas_text(n: usize, measure: &str) -> PyResult<Option<&'static str>> {
     Ok(jaggies_atlas_data::files().iter().find(|(file, _)| *file == name).map(|(_, text)| *text))
 }
 
+/// The built-in atlas's half-plane values at sizes `1..=n`: the references of a progressive
+/// sequence of `n` points, as `jaggies atlas progressive -n N` takes them.
+#[pyfunction]
+fn progressive_references(n: usize) -> PyResult<Vec<f64>> {
+    jaggies_atlas_data::progressive_references(n).map_err(|e| match e {
+        Error::InvalidArgument { name: "n", message } => PyValueError::new_err(format!("references: {message}")),
+        e => python_error(e),
+    })
+}
+
 /// The built-in pool of `n` points under `measure`: a `(k, n, 2)` array of `k` distinct sets,
 /// each within 5% of the entry's value (the test suite checks every one exactly).
 #[pyfunction]
@@ -1332,6 +1342,7 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(atlas_sizes, m)?,
         wrap_pyfunction!(best, m)?,
         wrap_pyfunction!(atlas_text, m)?,
+        wrap_pyfunction!(progressive_references, m)?,
         wrap_pyfunction!(pool, m)?,
         wrap_pyfunction!(_panic_for_tests, m)?,
     ] {

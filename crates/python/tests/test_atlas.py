@@ -59,6 +59,10 @@ def test_progressive_equals_the_command_line_bit_for_bit(cli):
     ours, our_values = jaggies.progressive(references, moves=300, seed=3)
     assert ours.tolist() == points
     assert our_values.tolist() == values
+    # The references the command line took are the package's atlas values at 1..11.
+    assert references == [jaggies.best(k)[1].value for k in range(1, 12)]
+    by_size, by_size_values = jaggies.progressive(11, moves=300, seed=3)
+    assert by_size.tolist() == points and by_size_values.tolist() == values
     # Each prefix value is the exact discrepancy of the prefix, from the brute force.
     for k in (1, 6, 11):
         assert jaggies.halfplane(ours[:k], algorithm="brute").value == our_values[k - 1]
@@ -70,6 +74,9 @@ def test_progressive_equals_the_command_line_bit_for_bit(cli):
         ([], ValueError, "references: at least one size"),
         ([0.5, -1.0], ValueError, "references: the reference at size 2 is -1"),
         ([[0.5, 0.5]], ValueError, "references: expected one value per size"),
+        (65, ValueError, "references: a progressive sequence is measured against the atlas at every size up to n"),
+        (0, ValueError, "references: a sequence has at least one point"),
+        (-3, ValueError, "references: must not be negative"),
     ],
 )
 def test_progressive_refuses_bad_references(references, error, message):

@@ -6,8 +6,6 @@
 //! (Owen-scrambled Sobol' and scrambled Halton, each the mean over [`BASELINE_SEEDS`] seeds, and
 //! the unrandomised R2), each as the first `k` points of its `N`-point set.
 
-use crate::atlas::embedded;
-use jaggies::measures::Measure;
 use jaggies::progress::Progress;
 use jaggies::sampling::{generate, Kind};
 use jaggies::search::progressive::{Progressive, Sequence};
@@ -20,25 +18,7 @@ pub const BASELINE_SEEDS: u64 = 8;
 /// The baselines: sequences used progressively.
 pub const BASELINES: [Kind; 3] = [Kind::Sobol, Kind::HaltonScrambled, Kind::R2];
 
-/// The atlas's half-plane values at sizes `1..=n` (the copy built into the binary), or an
-/// [`Error::InvalidArgument`] naming `n` when a size has no entry.
-pub fn references(n: usize) -> Result<Vec<f64>, Error> {
-    if n == 0 {
-        return Err(Error::InvalidArgument { name: "n", message: "a sequence has at least one point".into() });
-    }
-    (1..=n)
-        .map(|k| match embedded(Measure::HalfPlane, k) {
-            Some(Ok(entry)) => Ok(entry.value),
-            _ => Err(Error::InvalidArgument {
-                name: "n",
-                message: format!(
-                    "a progressive sequence is measured against the atlas at every size up to n, and the atlas \
-                     has no half-plane entry for {k} (it has every size from 1 to 64)"
-                ),
-            }),
-        })
-        .collect()
-}
+pub use jaggies_atlas_data::progressive_references as references;
 
 /// A sequence, its references and the baselines' prefix values.
 #[derive(Clone, Debug)]

@@ -474,8 +474,8 @@ def progressive(
 ) -> Tuple[np.ndarray, np.ndarray]:
     """A progressive sequence; as ``jaggies atlas progressive``: one ordering of
     ``len(references)`` points whose every prefix of ``k`` points has a low half-plane
-    discrepancy, measured against ``references[k - 1]`` (the atlas's values at sizes 1, 2, ...:
-    ``jaggies best -n k``, which the command line uses).
+    discrepancy, measured against ``references[k - 1]``. An integer ``N`` takes the atlas's
+    values at sizes 1 to ``N`` (``jaggies.best(k)``), as ``jaggies atlas progressive -n N`` does.
 
     Grown one point at a time (the best of ``candidates`` uniform points, polished), then
     ``moves`` single-point moves anneal the worst prefix's ratio to its reference. Returns
@@ -484,11 +484,16 @@ def progressive(
 
     Examples
     --------
-    >>> points, values = jaggies.progressive([0.5, 0.5, 0.33333336496179466, 0.25], moves=200, seed=1)
+    >>> points, values = jaggies.progressive([0.5, 0.5, 0.34, 0.25], moves=200, seed=1)
     >>> points.shape, bool(values[3] == jaggies.discrepancy(points))
     ((4, 2), True)
+    >>> atlas = [jaggies.best(k)[1].value for k in range(1, 5)]
+    >>> bool(np.array_equal(jaggies.progressive(4, seed=1)[0], jaggies.progressive(atlas, seed=1)[0]))
+    True
     """
     seed = _seed(seed, rng)
+    if isinstance(references, numbers.Integral) and not isinstance(references, (bool, np.bool_)):
+        references = _jaggies.progressive_references(_count("references", references))
     refs = np.asarray(references, dtype=np.float64)
     if refs.ndim != 1:
         raise ValueError(f"references: expected one value per size, got an array of shape {refs.shape}")
