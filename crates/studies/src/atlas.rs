@@ -281,6 +281,13 @@ impl Report {
              `jaggies best -n N` prints one (the copy built into the binary), `jaggies atlas build` searches \
              again and replaces an entry only with a strictly better one.\n"
         );
+        let _ = writeln!(
+            md,
+            "From Python: `points, result = jaggies.best(n, measure=\"{0}\")` (the same points, bit for bit, and \
+             a fresh exact evaluation), `jaggies.pool(n, measure=\"{0}\")` (a set per pixel) and \
+             `jaggies.qmc.Atlas(measure=\"{0}\")` (a `scipy.stats.qmc` engine drawing from the pools).\n",
+            self.measure
+        );
         let failures = self.failures();
         if failures.is_empty() {
             let _ = writeln!(
