@@ -371,6 +371,43 @@ fn a_split_start_optimises_the_quarter_size_entry_split_in_fours() {
 }
 
 #[test]
+fn a_split_entry_whose_coarse_entry_changed_is_named_by_check_and_by_the_build_that_changed_it() {
+    let dir = temporary_atlas("stale-split");
+    let d = dir.to_str().unwrap();
+    // A weak 3-point entry (one evaluation, no refinement: 0.5), and a 12-point entry split from it.
+    let weak = ["--sizes", "3", "--budget", "1", "--refinement", "0"];
+    let split = ["--sizes", "12", "--budget", "400", "--seed", "2", "--start", "split"];
+    for args in [&weak[..], &split[..]] {
+        let o = jaggies(&[&["atlas", "build", "--dir", d][..], args].concat(), "");
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    }
+    let o = jaggies(&["atlas", "check", "--dir", d], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    assert!(!text(&o).1.contains("note:"), "a split entry of the entry as it stands: {}", text(&o).1);
+    let coarse = dir.join("halfplane/n003.txt");
+    let old = header(&std::fs::read_to_string(&coarse).unwrap(), "value");
+    // A longer build of the coarse size finds a better 3-point entry.
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "3", "--budget", "20000", "--refinement", "0"], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    let new = header(&std::fs::read_to_string(&coarse).unwrap(), "value");
+    assert_ne!(old, new, "{}", text(&o).0);
+    let note = format!(
+        "note: {}: its start split the 3-point entry of value {old}, and that entry is now {new}: its command would \
+         make another set",
+        dir.join("halfplane/n012.txt").display()
+    );
+    assert!(text(&o).1.contains(&note), "{}", text(&o).1);
+    // The check says it too, and still passes: the 12-point entry's value is its points'.
+    let o = jaggies(&["atlas", "check", "--dir", d], "");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
+    assert!(text(&o).1.contains(&note), "{}", text(&o).1);
+    // A build of other sizes does not repeat it.
+    let o = jaggies(&["atlas", "build", "--dir", d, "--sizes", "2", "--budget", "50"], "");
+    assert!(!text(&o).1.contains("note:"), "{}", text(&o).1);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn render_with_the_atlas_pattern_uses_the_entry() {
     let dir = temporary_atlas("render");
     for n in ["16", "25"] {

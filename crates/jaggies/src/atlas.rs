@@ -250,6 +250,25 @@ impl Entry {
         Ok(measured)
     }
 
+    /// The entry a split start made this one from, as its method names it: `(n, value)` of the
+    /// coarse entry, or `None` for the other starts. The entry's command reproduces it only
+    /// while the atlas's `n`-point entry still has that value.
+    ///
+    /// ```
+    /// let text = concat!(
+    ///     "# jaggies-atlas: 1\n# n: 1\n# measure: halfplane\n# value: 0.5\n# exact: 1/2\n",
+    ///     "# method: the entry for n/4 points split in fours, then optimize; the start split the ",
+    ///     "4-point entry of value 0.25\n# budget: 0\n# seed: 0\n# command: none\n0.5 0.5\n",
+    /// );
+    /// let entry = jaggies::atlas::Entry::parse(text).unwrap();
+    /// assert_eq!(entry.split_from(), Some((4, 0.25)));
+    /// ```
+    pub fn split_from(&self) -> Option<(usize, f64)> {
+        let (_, rest) = self.method.rsplit_once(SPLIT_FROM)?;
+        let (n, value) = rest.split_once("-point entry of value ")?;
+        Some((n.parse().ok()?, value.parse().ok()?))
+    }
+
     /// Whether this entry is strictly better than `other` (same measure and size): a smaller value,
     /// compared exactly for the exact measures.
     pub fn improves_on(&self, other: &Entry) -> bool {
@@ -446,11 +465,7 @@ impl Budget {
         let mut entry = self.entry(self.optimised(n, coarse, progress)?)?;
         if let (Start::Split, Some(coarse)) = (self.start, coarse) {
             // The command reproduces the entry only while the coarse entry is this one: say which.
-            entry.method.push_str(&format!(
-                "; the start split the {}-point entry of value {}",
-                coarse.n(),
-                coarse.value
-            ));
+            entry.method.push_str(&format!("{SPLIT_FROM}{}-point entry of value {}", coarse.n(), coarse.value));
         }
         Ok(entry)
     }
@@ -534,6 +549,10 @@ fn parse_ratio(text: &str) -> Option<(num_bigint::BigInt, num_bigint::BigInt)> {
 fn one_line(text: &str) -> String {
     text.replace(['\n', '\r'], " ")
 }
+
+/// What a split-start entry's method says before the coarse entry's size and value
+/// ([`Entry::split_from`] reads it back).
+const SPLIT_FROM: &str = "; the start split the ";
 
 /// The entry's file name inside an atlas directory: `halfplane/n016.txt`.
 pub fn file_name(measure: Measure, n: usize) -> String {

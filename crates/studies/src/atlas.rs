@@ -151,6 +151,36 @@ pub fn check_dir(dir: &Path) -> std::io::Result<Vec<Checked>> {
     Ok(checked)
 }
 
+/// The entries of `dir` whose command no longer reproduces them: each made by a split start from
+/// an `n/4` entry ([`Entry::split_from`]) that has since changed or gone (the directory's, else
+/// the binary's, as a build finds it): (the entry's name, why), naming both values; `only_from`
+/// limits them to coarse entries of those sizes. The entries stay valid: their values are their
+/// points', checked as ever. Entries that do not parse are [`check_dir`]'s to report.
+pub fn stale_splits(dir: &Path, only_from: Option<&[usize]>) -> std::io::Result<Vec<(String, String)>> {
+    let mut notes = Vec::new();
+    for (name, text) in files(dir)?.iter().filter(|(name, _)| !name.starts_with("pools/")) {
+        let Ok(entry) = Entry::parse(text) else { continue };
+        let Some((m, value)) = entry.split_from() else { continue };
+        if only_from.is_some_and(|sizes| !sizes.contains(&m)) {
+            continue;
+        }
+        let now = match read(dir, entry.measure, m).or_else(|| embedded(entry.measure, m)) {
+            Some(Ok(coarse)) if coarse.value.to_bits() == value.to_bits() => continue,
+            Some(Ok(coarse)) => format!("that entry is now {}", coarse.value),
+            Some(Err(e)) => format!("that entry does not read now ({e})"),
+            None => "the atlas has no such entry now".to_string(),
+        };
+        notes.push((
+            name.clone(),
+            format!(
+                "its start split the {m}-point entry of value {value}, and {now}: its command would make another \
+                 set (its own value is checked all the same)"
+            ),
+        ));
+    }
+    Ok(notes)
+}
+
 /// What building one size did.
 #[derive(Clone, Debug)]
 pub enum Built {

@@ -15,7 +15,8 @@ pub enum Command {
     /// sizes already built with the same budget and seed are skipped).
     Build(BuildArgs),
     /// Re-verify every entry exactly: its value, its exact rational, its name; a half-plane entry
-    /// must be at or below the grid. Exit code 2 if any entry is wrong.
+    /// must be at or below the grid. Exit code 2 if any entry is wrong. Also notes each split-start
+    /// entry whose n/4 entry has changed since (its command would make another set).
     Check(CheckArgs),
     /// The atlas against the grid and the generators' means: docs/atlas.md and two log-log plots.
     Report(ReportArgs),
@@ -351,6 +352,12 @@ fn build(args: &BuildArgs) -> Result<()> {
         }
     }
     bar.finish_and_clear();
+    // A better entry here changes what the split entries made from it would start from.
+    let notes = studies_atlas::stale_splits(&args.dir, Some(&args.sizes.0))
+        .map_err(|e| input(format!("{}: {e}", args.dir.display())))?;
+    for (name, note) in notes {
+        eprintln!("note: {}: {note}", args.dir.join(name).display());
+    }
     Ok(())
 }
 
@@ -381,7 +388,13 @@ fn check(args: &CheckArgs) -> Result<()> {
             wrong.join("\n")
         )));
     }
-    print(&format!("{} atlas entries and pools checked exactly: all correct\n", checked.len()))
+    print(&format!("{} atlas entries and pools checked exactly: all correct\n", checked.len()))?;
+    let notes =
+        studies_atlas::stale_splits(&args.dir, None).map_err(|e| input(format!("{}: {e}", args.dir.display())))?;
+    for (name, note) in notes {
+        eprintln!("note: {}: {note}", args.dir.join(name).display());
+    }
+    Ok(())
 }
 
 pub fn best(args: &BestArgs) -> Result<()> {
