@@ -269,6 +269,22 @@ impl Entry {
         Some((n.parse().ok()?, value.parse().ok()?))
     }
 
+    /// Why this entry's command would no longer reproduce it, given the atlas's entry of the size
+    /// it was split from as it stands now (`None`: there is none): `None` when it still would,
+    /// and for entries of the other starts.
+    pub fn stale_split(&self, coarse_now: Option<&Entry>) -> Option<String> {
+        let (m, value) = self.split_from()?;
+        let now = match coarse_now {
+            Some(coarse) if coarse.value.to_bits() == value.to_bits() => return None,
+            Some(coarse) => format!("that entry is now {}", coarse.value),
+            None => "the atlas has no such entry now".to_string(),
+        };
+        Some(format!(
+            "its start split the {m}-point entry of value {value}, and {now}: its command would make another set \
+             (its own value is checked all the same)"
+        ))
+    }
+
     /// Whether this entry is strictly better than `other` (same measure and size): a smaller value,
     /// compared exactly for the exact measures.
     pub fn improves_on(&self, other: &Entry) -> bool {

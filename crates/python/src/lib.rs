@@ -1065,6 +1065,27 @@ fn no_atlas_size(what: &str, measure: Measure, n: usize) -> PyErr {
     ))
 }
 
+/// Why the split-start entry `text` would no longer be reproduced by its command, given the
+/// text of the entry of the size it was split from as it stands now (`None`: there is none);
+/// `None` when it would, and for entries of the other starts (`jaggies atlas check`'s note).
+#[pyfunction]
+#[pyo3(signature = (text, coarse_now=None))]
+fn atlas_stale_split(text: &str, coarse_now: Option<&str>) -> PyResult<Option<String>> {
+    let entry = jaggies::atlas::Entry::parse(text).map_err(|e| PyValueError::new_err(format!("text: {e}")))?;
+    let coarse = coarse_now
+        .map(jaggies::atlas::Entry::parse)
+        .transpose()
+        .map_err(|e| PyValueError::new_err(format!("coarse_now: {e}")))?;
+    Ok(entry.stale_split(coarse.as_ref()))
+}
+
+/// The size of the entry the split-start entry `text` was split from; `None` for other starts.
+#[pyfunction]
+fn atlas_split_from(text: &str) -> PyResult<Option<usize>> {
+    let entry = jaggies::atlas::Entry::parse(text).map_err(|e| PyValueError::new_err(format!("text: {e}")))?;
+    Ok(entry.split_from().map(|(m, _)| m))
+}
+
 /// The exact half-plane discrepancy, reusing its buffers across calls: the fastest way to measure
 /// many small sets from Python (one per thread: a second thread using the same evaluator at the
 /// same time gets an error).
@@ -1343,6 +1364,8 @@ fn _jaggies(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(best, m)?,
         wrap_pyfunction!(atlas_text, m)?,
         wrap_pyfunction!(progressive_references, m)?,
+        wrap_pyfunction!(atlas_stale_split, m)?,
+        wrap_pyfunction!(atlas_split_from, m)?,
         wrap_pyfunction!(pool, m)?,
         wrap_pyfunction!(_panic_for_tests, m)?,
     ] {

@@ -347,6 +347,33 @@ def test_a_split_start_on_the_cluster_is_the_command_lines(client, cli, tmp_path
         jd.atlas_build(str(ours), [12], 50, start="nope", client=client)
 
 
+def test_a_split_entry_whose_coarse_entry_changed_is_noted_as_the_command_line_notes_it(client, cli, tmp_path):
+    import subprocess
+    import sys
+
+    from jaggies import distributed as jd
+
+    atlas = tmp_path / "atlas"
+    jd.atlas_build(str(atlas), [3], 1, refinement=0, client=client)
+    jd.atlas_build(str(atlas), [12], 400, seed=2, start="split", client=client)
+    assert jd.stale_splits(str(atlas)) == []
+    # A better 3-point entry from the shell: it notes the 12-point entry split from the old one.
+    done = subprocess.run(
+        [sys.executable, "-m", "jaggies.distributed", "--atlas", str(atlas), "--sizes", "3", "--budget", "20000"]
+        + ["--refinement", "0", "--scheduler", client.scheduler.address],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "(was 0.5)" in done.stdout, done.stdout
+    notes = [line for line in done.stderr.splitlines() if line.startswith("note: ")]
+    code, _, err = run_cli(cli, "atlas", "check", "--dir", str(atlas))
+    assert code == 0, err
+    assert notes == [line for line in err.splitlines() if line.startswith("note: ")] and len(notes) == 1, (notes, err)
+    assert "the 3-point entry of value 0.5, and that entry is now" in notes[0]
+    assert jd.stale_splits(str(atlas), sizes=[5]) == []
+
+
 def test_an_atlas_build_replaces_through_a_symlink_keeping_the_mode(client, tmp_path):
     from jaggies import distributed as jd
 

@@ -160,23 +160,21 @@ pub fn stale_splits(dir: &Path, only_from: Option<&[usize]>) -> std::io::Result<
     let mut notes = Vec::new();
     for (name, text) in files(dir)?.iter().filter(|(name, _)| !name.starts_with("pools/")) {
         let Ok(entry) = Entry::parse(text) else { continue };
-        let Some((m, value)) = entry.split_from() else { continue };
+        let Some((m, _)) = entry.split_from() else { continue };
         if only_from.is_some_and(|sizes| !sizes.contains(&m)) {
             continue;
         }
-        let now = match read(dir, entry.measure, m).or_else(|| embedded(entry.measure, m)) {
-            Some(Ok(coarse)) if coarse.value.to_bits() == value.to_bits() => continue,
-            Some(Ok(coarse)) => format!("that entry is now {}", coarse.value),
-            Some(Err(e)) => format!("that entry does not read now ({e})"),
-            None => "the atlas has no such entry now".to_string(),
+        let coarse_now = match read(dir, entry.measure, m).or_else(|| embedded(entry.measure, m)) {
+            Some(Ok(coarse)) => Some(coarse),
+            Some(Err(e)) => {
+                notes.push((name.clone(), format!("the {m}-point entry it was split from does not read ({e})")));
+                continue;
+            }
+            None => None,
         };
-        notes.push((
-            name.clone(),
-            format!(
-                "its start split the {m}-point entry of value {value}, and {now}: its command would make another \
-                 set (its own value is checked all the same)"
-            ),
-        ));
+        if let Some(note) = entry.stale_split(coarse_now.as_ref()) {
+            notes.push((name.clone(), note));
+        }
     }
     Ok(notes)
 }

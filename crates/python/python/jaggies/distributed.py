@@ -52,6 +52,7 @@ __all__ = [
     "partial_task",
     "search",
     "search_task",
+    "stale_splits",
 ]
 
 
@@ -349,6 +350,33 @@ def atlas_build(
     return records
 
 
+def stale_splits(directory: str, measure: str = "halfplane", sizes: Optional[List[int]] = None) -> List[Tuple[str, str]]:
+    """The split-start entries in ``DIRECTORY/MEASURE/`` whose command no longer reproduces them
+    (their ``n/4`` entry, in the directory or else built into the package, has changed or gone
+    since), as ``(path, why)``; ``sizes`` limits them to those split from entries of these sizes.
+    ``jaggies atlas check`` and ``atlas build`` note the same entries."""
+    notes = []
+    folder = os.path.join(directory, _method(measure))
+    for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
+        path = os.path.join(folder, name)
+        if not name.endswith(".txt"):
+            continue
+        text = _read_entry(path)
+        if text is None:
+            continue  # removed since the listing
+        try:
+            m = _jaggies.atlas_split_from(text)
+        except ValueError:
+            continue  # not an entry: the check's to report
+        if m is None or (sizes is not None and m not in sizes):
+            continue
+        coarse = _read_entry(os.path.join(folder, f"n{m:03d}.txt"))
+        note = _jaggies.atlas_stale_split(text, coarse if coarse is not None else _jaggies.atlas_text(m, measure))
+        if note is not None:
+            notes.append((path, note))
+    return notes
+
+
 def _campaign_summary(runs: List[Dict[str, Any]]) -> str:
     """``jaggies atlas build --restarts``'s last line for a size: its runs' median and best, and
     the entry after them with its seed (signed, as ``--seed`` takes it)."""
@@ -423,6 +451,8 @@ def main(argv: Optional[List[str]] = None) -> int:
                 if args.restarts > 1:
                     for n in dict.fromkeys(r["n"] for r in records):
                         print(_campaign_summary([r for r in records if r["n"] == n]))
+                for path, note in stale_splits(args.atlas, args.measure, args.sizes):
+                    print(f"note: {path}: {note}", file=sys.stderr)
                 return 0
             try:
                 with open(args.file, encoding="utf-8") as f:
