@@ -43,9 +43,15 @@ fn text(name: &str) -> Option<&'static str> {
     EMBEDDED.iter().find(|(file, _)| *file == name).map(|(_, text)| *text)
 }
 
+/// The built-in entry's file for `measure` and `n`, as text: `None` when the atlas has no entry
+/// of that size.
+pub fn entry_text(measure: Measure, n: usize) -> Option<&'static str> {
+    text(&file_name(measure, n))
+}
+
 /// The built-in entry for `measure` and `n`: `None` when the atlas has no entry of that size.
 pub fn entry(measure: Measure, n: usize) -> Option<Result<Entry, EntryError>> {
-    text(&file_name(measure, n)).map(Entry::parse)
+    entry_text(measure, n).map(Entry::parse)
 }
 
 /// The sizes with a file whose name is `prefix` followed by `nNNN.` and an extension, ascending.

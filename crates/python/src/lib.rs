@@ -1003,7 +1003,8 @@ fn best<'py>(py: Python<'py>, n: usize, measure: &str) -> PyResult<(Bound<'py, P
     let measure = atlas_measure(measure)?;
     let entry = jaggies_atlas_data::entry(measure, n).ok_or_else(|| no_atlas_size("entry", measure, n))?;
     let name = jaggies::atlas::file_name(measure, n);
-    let entry = entry.map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    // The package's own data, checked by the tests it was built with: not the caller's input.
+    let entry = entry.map_err(|e| InternalError::new_err(format!("the built-in {name} does not read: {e}")))?;
     let start = Instant::now();
     let measured = py
         .detach(|| entry.verify())
@@ -1018,8 +1019,7 @@ fn best<'py>(py: Python<'py>, n: usize, measure: &str) -> PyResult<(Bound<'py, P
 #[pyfunction]
 #[pyo3(signature = (n, measure="halfplane"))]
 fn atlas_text(n: usize, measure: &str) -> PyResult<Option<&'static str>> {
-    let name = jaggies::atlas::file_name(atlas_measure(measure)?, n);
-    Ok(jaggies_atlas_data::files().iter().find(|(file, _)| *file == name).map(|(_, text)| *text))
+    Ok(jaggies_atlas_data::entry_text(atlas_measure(measure)?, n))
 }
 
 /// The built-in atlas's half-plane values at sizes `1..=n`: the references of a progressive
@@ -1041,10 +1041,10 @@ fn pool<'py>(py: Python<'py>, n: usize, measure: &str) -> PyResult<Bound<'py, Py
     let name = jaggies_atlas_data::pool_file_name(measure, n);
     let pool = jaggies_atlas_data::pool(measure, n)
         .ok_or_else(|| no_atlas_size("pool", measure, n))?
-        .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+        .map_err(|e| InternalError::new_err(format!("the built-in {name} does not read: {e}")))?;
     let rows: Vec<Vec<Vec<f64>>> =
         pool.members.iter().map(|m| m.points.iter().map(|&[x, y]| vec![x, y]).collect()).collect();
-    PyArray3::from_vec3(py, &rows).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
+    PyArray3::from_vec3(py, &rows).map_err(|e| InternalError::new_err(format!("the built-in {name}: {e}")))
 }
 
 /// `measure` parsed, or a `ValueError` naming the argument.

@@ -166,5 +166,7 @@ def test_the_atlas_engine_draws_pool_members_by_seed_and_the_entry_past_the_pool
         qmc.Atlas(3)
     with pytest.raises(ValueError, match="measure: unknown measure"):
         qmc.Atlas(measure="nope")
+    with pytest.raises(ValueError, match="measure: the atlas has no entries of the cd measure"):
+        qmc.Atlas(measure="cd")
     with pytest.raises(NotImplementedError):
         qmc.Atlas(seed=1).fast_forward(3)

@@ -265,7 +265,8 @@ class Atlas(Pattern):
         self._sets: dict[int, np.ndarray] = {}
         super().__init__("atlas", d, seed=seed, rng=rng)
         # The measure is checked now, not at the first draw.
-        _jaggies.atlas_sizes(measure, False)
+        if not _jaggies.atlas_sizes(measure, False):
+            raise ValueError(f"measure: the atlas has no entries of the {measure} measure")
 
     @staticmethod
     def _kinds() -> list[str]:
