@@ -22,6 +22,13 @@ fn main() {
     let manifest = std::env::var("CARGO_MANIFEST_DIR").unwrap();
     let root = Path::new(&manifest).join("../../atlas");
     println!("cargo:rerun-if-changed={}", root.display());
+    // Built outside the repository (a copied crate, a source package), there is no atlas to
+    // embed: say so here, rather than build a package whose every lookup fails.
+    assert!(
+        root.join("halfplane").is_dir(),
+        "jaggies-atlas-data embeds the repository's atlas/, and {} has no halfplane/ folder: build from a clone",
+        root.display()
+    );
     let mut files = Vec::new();
     walk(&root, &root, &mut files);
     files.sort();

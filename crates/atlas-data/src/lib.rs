@@ -6,7 +6,8 @@
 //! pools (`pools/<measure>/nNNN.json`, [`Pool`]) as they stand in the repository when the crate
 //! is built, so every front end answers "the best known set of n points" without the source
 //! tree: the command line (`jaggies best`, `render --pattern atlas`, the demo), the explorer and
-//! the Python package (`jaggies.best`, `jaggies.pool`, `jaggies.qmc.Atlas`).
+//! the Python package (`jaggies.best`, `jaggies.pool`, `jaggies.qmc.Atlas`), and the references of
+//! a progressive sequence ([`progressive_references`]).
 //!
 //! *Why a crate of its own.* The command line reaches the atlas through the studies crate, which
 //! also draws figures and renders; the Python extension needs the data and none of that. One
