@@ -12,7 +12,9 @@ that they keep working. Groups compare like with like, side by side in one run:
   text parse included) and, for scale only, ``scipy.stats.qmc.discrepancy`` (a different measure,
   the centred L2 discrepancy);
 - ``two-threads``: two sets of 2,048 points with ``workers=1``, one after the other against two
-  Python threads at once (the GIL is released).
+  Python threads at once (the GIL is released);
+- ``atlas-n256``: ``jaggies.best(256)`` (find, parse and verify the built-in entry) against the
+  exact evaluation of its points alone, and against ``jaggies best -n 256`` (a process).
 """
 
 import subprocess
@@ -95,3 +97,23 @@ def test_two_sets_in_two_threads(benchmark):
             t.join()
 
     benchmark(both)
+
+
+@pytest.mark.benchmark(group="atlas-n256")
+def test_atlas_best_from_the_package(benchmark):
+    points, result = benchmark(jaggies.best, 256)
+    assert result.value == jaggies.discrepancy(points)
+
+
+@pytest.mark.benchmark(group="atlas-n256")
+def test_atlas_points_evaluated_alone(benchmark):
+    points = jaggies.best(256)[0]
+    value = benchmark(jaggies.discrepancy, points)
+    assert value == jaggies.best(256)[1].value
+
+
+@pytest.mark.benchmark(group="atlas-n256")
+def test_atlas_best_from_the_command_line(benchmark, cli):
+    out = benchmark(lambda: subprocess.run([cli, "best", "-n", "256"], capture_output=True, text=True, check=True).stdout)
+    points = np.array([[float(v) for v in line.split()] for line in out.splitlines() if not line.startswith("#")])
+    assert np.array_equal(points, jaggies.best(256)[0])
