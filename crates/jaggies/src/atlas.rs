@@ -30,7 +30,7 @@ use crate::predicates::Point;
 use crate::progress::Progress;
 use crate::sampling::{generate, Kind};
 use crate::search::{BestOf, Optimize, Symmetry};
-use crate::text::{format_coordinate, parse_points};
+use crate::text::{format_coordinate, parse_points, quoted};
 use crate::{Error, SampleSet};
 use std::fmt;
 
@@ -168,31 +168,43 @@ impl Entry {
                 continue; // a comment in words, not a header line
             }
             if fields.iter().any(|(k, _, _)| *k == key) {
-                return Err(at(index + 1, format!("the key '{key}' is given twice")));
+                return Err(at(index + 1, format!("the key '{}' is given twice", quoted(key))));
+            }
+            // Windows line ends are read as ends; a carriage return inside a line would be
+            // written back as a space (an entry has one line per key), so it is refused here.
+            if value.contains('\r') {
+                return Err(at(index + 1, format!("{}: a carriage return inside the line", quoted(key))));
             }
             fields.push((key, value.trim(), index + 1));
         }
         const KEYS: [&str; 9] =
             ["jaggies-atlas", "n", "measure", "value", "exact", "method", "budget", "seed", "command"];
         if let Some((key, _, line)) = fields.iter().find(|(k, _, _)| !KEYS.contains(k)) {
-            return Err(at(*line, format!("unknown key '{key}' (expected one of: {})", KEYS.join(", "))));
+            return Err(at(*line, format!("unknown key '{}' (expected one of: {})", quoted(key), KEYS.join(", "))));
         }
         let get = |key: &str| fields.iter().find(|(k, _, _)| *k == key).map(|&(_, v, line)| (v, line));
         let need =
             |key: &str| get(key).ok_or_else(|| EntryError { line: None, message: format!("no '{key}' in the header") });
         let (version, line) = need("jaggies-atlas")?;
         if version != FORMAT_VERSION.to_string() {
-            return Err(at(line, format!("format version {version}; this build reads version {FORMAT_VERSION}")));
+            return Err(at(
+                line,
+                format!("format version {}; this build reads version {FORMAT_VERSION}", quoted(version)),
+            ));
         }
         let (n, line) = need("n")?;
-        let n: usize = n.parse().map_err(|_| at(line, format!("n: '{n}' is not a count")))?;
+        let n: usize = n.parse().map_err(|_| at(line, format!("n: '{}' is not a count", quoted(n))))?;
         if n != set.len() {
             return Err(at(line, format!("n: the header says {n} points, the entry has {}", set.len())));
         }
         let (measure, line) = need("measure")?;
         let measure: Measure = measure.parse().map_err(|e| at(line, format!("measure: {e}")))?;
         let (value, line) = need("value")?;
-        let value: f64 = value.parse().map_err(|_| at(line, format!("value: '{value}' is not a number")))?;
+        let value: f64 = value
+            .parse()
+            .ok()
+            .filter(|v: &f64| v.is_finite())
+            .ok_or_else(|| at(line, format!("value: '{}' is not a finite number", quoted(value))))?;
         let exact = get("exact").map(|(v, _)| v.to_string());
         if measure.is_exact() != exact.is_some() {
             return Err(EntryError {
@@ -205,7 +217,7 @@ impl Entry {
             });
         }
         let (seed, line) = need("seed")?;
-        let seed: u64 = seed.parse().map_err(|_| at(line, format!("seed: '{seed}' is not a seed")))?;
+        let seed: u64 = seed.parse().map_err(|_| at(line, format!("seed: '{}' is not a seed", quoted(seed))))?;
         Ok(Entry {
             measure,
             value,

@@ -17,7 +17,9 @@ pub struct UnknownName {
 
 impl fmt::Display for UnknownName {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "unknown {} '{}' (expected one of: {})", self.what, self.given, self.expected.join(", "))
+        // The name is the caller's input, possibly a whole file's worth: quoted in part.
+        let given = crate::text::quoted(&self.given);
+        write!(f, "unknown {} '{given}' (expected one of: {})", self.what, self.expected.join(", "))
     }
 }
 

@@ -40,7 +40,8 @@ fn error(line: usize, message: String) -> ParseError {
 pub const QUOTED_CHARACTERS: usize = 60;
 
 /// `text` for an error message: whole if short, else its start and the number of characters left.
-fn quoted(text: &str) -> String {
+/// Every error that echoes its input goes through it (sample sets, atlas entries, names).
+pub(crate) fn quoted(text: &str) -> String {
     let count = text.chars().count();
     if count <= QUOTED_CHARACTERS {
         return text.to_string();

@@ -104,3 +104,60 @@ fn angular_arrangement_sweep_and_the_evaluator_agree_on_1000_random_points() {
     assert_eq!(Evaluator::new().evaluate(&s), a);
     assert_witness_attains(&s, &a, "1000 random points");
 }
+
+/// An atlas entry's text with `line` in place of its header line that starts with `key`.
+fn entry_with(key: &str, line: &str) -> String {
+    let grid = "# jaggies-atlas: 1\n# n: 2\n# measure: halfplane\n# value: 0.5\n# exact: 1/2\n# method: the grid\n\
+                # budget: none\n# seed: 1\n# command: none\n0.25 0.5\n0.75 0.5\n";
+    grid.lines()
+        .map(|l| if l.starts_with(&format!("# {key}:")) { line.to_string() } else { l.to_string() })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn an_atlas_entry_with_a_long_unknown_measure_quotes_it_in_part() {
+    // Found by the atlas_entry fuzz target: the measure's name (a line of U+FFFD) was echoed
+    // whole. Every header field that an error quotes is now cut at 60 characters.
+    let long = "\u{fffd}".repeat(200);
+    let cases = [
+        ("measure", format!("# measure: {long} halfplane")),
+        ("n", format!("# n: {}", "9".repeat(500))),
+        ("value", format!("# value: {long}")),
+        ("seed", format!("# seed: {long}")),
+        ("jaggies-atlas", format!("# jaggies-atlas: {long}")),
+        ("budget", format!("# {}: 1", "k".repeat(500))),
+    ];
+    for (key, line) in cases {
+        let e = jaggies::atlas::Entry::parse(&entry_with(key, &line)).unwrap_err();
+        assert!(e.message.len() < 400 && e.message.contains("more characters"), "{key}: {e}");
+    }
+    // A short one is still quoted whole.
+    let e = jaggies::atlas::Entry::parse(&entry_with("measure", "# measure: nope")).unwrap_err();
+    assert!(e.message.contains("unknown measure 'nope'"), "{e}");
+}
+
+#[test]
+fn an_atlas_entry_valued_nan_or_infinite_is_refused() {
+    // "NaN" and "inf" read as doubles, and a NaN value would not even equal itself when read back.
+    for value in ["NaN", "inf", "-infinity"] {
+        let e = jaggies::atlas::Entry::parse(&entry_with("value", &format!("# value: {value}"))).unwrap_err();
+        assert!(e.message.contains("is not a finite number"), "{value}: {e}");
+    }
+    assert!(jaggies::atlas::Entry::parse(&entry_with("value", "# value: 0.5")).is_ok());
+}
+
+#[test]
+fn an_atlas_entry_with_a_carriage_return_inside_a_header_line_is_refused() {
+    // Found by the atlas_entry fuzz target: a lone CR inside the budget read as part of it, and
+    // the entry written back (CR as a space, one line per key) read back as another entry.
+    let e = jaggies::atlas::Entry::parse(&entry_with("budget", "# budget: 256 + 200000 evalua\rtions")).unwrap_err();
+    assert_eq!(e.line, Some(7), "{e}");
+    assert!(e.message.contains("budget: a carriage return inside the line"), "{e}");
+    // Windows line ends are line ends.
+    let windows = entry_with("budget", "# budget: none").replace('\n', "\r\n");
+    assert_eq!(
+        jaggies::atlas::Entry::parse(&windows).unwrap(),
+        jaggies::atlas::Entry::parse(&entry_with("budget", "# budget: none")).unwrap()
+    );
+}
