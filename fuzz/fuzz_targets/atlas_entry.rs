@@ -13,7 +13,7 @@ fuzz_target!(|data: &[u8]| {
             let written = entry.to_text();
             assert_eq!(Entry::parse(&written).expect("what was written reads back"), entry);
             let _ = entry.split_from();
-            let _ = entry.stale_split(Some(&entry));
+            let _ = entry.stale_split(Some(&Ok(entry.clone())));
             let _ = entry.stale_split(None);
         }
         Err(e) => assert!(e.message.len() < 400, "an error quotes at most a short part of the input"),

@@ -282,13 +282,14 @@ impl Entry {
     }
 
     /// Why this entry's command would no longer reproduce it, given the atlas's entry of the size
-    /// it was split from as it stands now (`None`: there is none): `None` when it still would,
+    /// it was split from as it reads now (`None`: there is none): `None` when it still would,
     /// and for entries of the other starts.
-    pub fn stale_split(&self, coarse_now: Option<&Entry>) -> Option<String> {
+    pub fn stale_split(&self, coarse_now: Option<&Result<Entry, EntryError>>) -> Option<String> {
         let (m, value) = self.split_from()?;
         let now = match coarse_now {
-            Some(coarse) if coarse.value.to_bits() == value.to_bits() => return None,
-            Some(coarse) => format!("that entry is now {}", coarse.value),
+            Some(Ok(coarse)) if coarse.value.to_bits() == value.to_bits() => return None,
+            Some(Ok(coarse)) => format!("that entry is now {}", coarse.value),
+            Some(Err(e)) => format!("that entry does not read now ({e})"),
             None => "the atlas has no such entry now".to_string(),
         };
         Some(format!(

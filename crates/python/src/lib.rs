@@ -1072,11 +1072,8 @@ fn no_atlas_size(what: &str, measure: Measure, n: usize) -> PyErr {
 #[pyo3(signature = (text, coarse_now=None))]
 fn atlas_stale_split(text: &str, coarse_now: Option<&str>) -> PyResult<Option<String>> {
     let entry = jaggies::atlas::Entry::parse(text).map_err(|e| PyValueError::new_err(format!("text: {e}")))?;
-    let coarse = coarse_now
-        .map(jaggies::atlas::Entry::parse)
-        .transpose()
-        .map_err(|e| PyValueError::new_err(format!("coarse_now: {e}")))?;
-    Ok(entry.stale_split(coarse.as_ref()))
+    // A coarse entry that does not read is part of the answer, not an error of the call.
+    Ok(entry.stale_split(coarse_now.map(jaggies::atlas::Entry::parse).as_ref()))
 }
 
 /// The size of the entry the split-start entry `text` was split from; `None` for other starts.

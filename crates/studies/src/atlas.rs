@@ -164,14 +164,7 @@ pub fn stale_splits(dir: &Path, only_from: Option<&[usize]>) -> std::io::Result<
         if only_from.is_some_and(|sizes| !sizes.contains(&m)) {
             continue;
         }
-        let coarse_now = match read(dir, entry.measure, m).or_else(|| embedded(entry.measure, m)) {
-            Some(Ok(coarse)) => Some(coarse),
-            Some(Err(e)) => {
-                notes.push((name.clone(), format!("the {m}-point entry it was split from does not read ({e})")));
-                continue;
-            }
-            None => None,
-        };
+        let coarse_now = read(dir, entry.measure, m).or_else(|| embedded(entry.measure, m));
         if let Some(note) = entry.stale_split(coarse_now.as_ref()) {
             notes.push((name.clone(), note));
         }
