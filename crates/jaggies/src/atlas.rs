@@ -314,48 +314,20 @@ impl Entry {
 /// Candidates of the starting best-of-K search of a build.
 pub const START_CANDIDATES: usize = 256;
 
-/// Where an atlas search starts ([`Budget::start`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Start {
-    /// The best of [`START_CANDIDATES`] `cmj` sets drawn with the budget's seed.
-    #[default]
-    Cmj,
-    /// The entry for `n/4` points with each point split into four ([`split`]): a start with the
-    /// coarse optimum's large-scale layout. Over 157 seeds at n = 64 its median was the `cmj`
-    /// starts' (0.0341), but two of its runs were the best two of 680 (0.032984, the entry, and
-    /// 0.033125; docs/benchmarks.md). An
-    /// entry's method names the coarse entry it split: its command reproduces it while that
-    /// entry stands.
-    Split,
-}
-
-impl Start {
-    /// Every start, by name.
-    pub const ALL: [Start; 2] = [Start::Cmj, Start::Split];
-
-    /// The name `jaggies atlas build --start` takes.
-    pub fn name(self) -> &'static str {
-        match self {
-            Start::Cmj => "cmj",
-            Start::Split => "split",
-        }
-    }
-}
-
-impl fmt::Display for Start {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Start {
-    type Err = Error;
-
-    fn from_str(s: &str) -> Result<Start, Error> {
-        Start::ALL.into_iter().find(|start| start.name() == s).ok_or_else(|| Error::InvalidArgument {
-            name: "start",
-            message: format!("unknown start {s:?}; one of {}", Start::ALL.map(Start::name).join(", ")),
-        })
+crate::named_enum! {
+    /// Where an atlas search starts ([`Budget::start`]); its names are what `jaggies atlas build
+    /// --start` takes.
+    #[derive(Default)]
+    pub enum Start: "start" {
+        /// The best of [`START_CANDIDATES`] `cmj` sets drawn with the budget's seed.
+        #[default]
+        Cmj = "cmj",
+        /// The entry for `n/4` points with each point split into four ([`split`]): a start with the
+        /// coarse optimum's large-scale layout. Over 157 seeds at n = 64 its median was the `cmj`
+        /// starts' (0.0341), but two of its runs were the best two of 680 (0.032984, the entry, and
+        /// 0.033125; docs/benchmarks.md). An entry's method names the coarse entry it split: its
+        /// command reproduces it while that entry stands ([`Entry::stale_split`]).
+        Split = "split",
     }
 }
 

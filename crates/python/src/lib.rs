@@ -869,7 +869,7 @@ fn atlas_budget(
     let optimize = optimizer(evaluations, seed, measure, symmetry, refinement)?;
     jaggies::sampling::check_points(n).map_err(python_error)?;
     optimize.check(n).map_err(python_error)?;
-    let start = start.parse::<jaggies::atlas::Start>().map_err(python_error)?;
+    let start = start.parse::<jaggies::atlas::Start>().map_err(|e| PyValueError::new_err(format!("start: {e}")))?;
     Ok(jaggies::atlas::Budget {
         evaluations,
         seed,

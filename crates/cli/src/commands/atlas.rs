@@ -178,7 +178,7 @@ pub struct BuildArgs {
 
 fn start_parser() -> impl clap::builder::TypedValueParser<Value = jaggies::atlas::Start> {
     use clap::builder::TypedValueParser;
-    clap::builder::PossibleValuesParser::new(jaggies::atlas::Start::ALL.map(jaggies::atlas::Start::name))
+    clap::builder::PossibleValuesParser::new(jaggies::atlas::Start::NAMES)
         .map(|s| s.parse::<jaggies::atlas::Start>().expect("one of the possible values"))
 }
 
