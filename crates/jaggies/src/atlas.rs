@@ -277,7 +277,7 @@ impl Entry {
     /// ```
     pub fn split_from(&self) -> Option<(usize, f64)> {
         let (_, rest) = self.method.rsplit_once(SPLIT_FROM)?;
-        let (n, value) = rest.split_once("-point entry of value ")?;
+        let (n, value) = rest.split_once(SPLIT_VALUE)?;
         Some((n.parse().ok()?, value.parse().ok()?))
     }
 
@@ -466,7 +466,7 @@ impl Budget {
         let mut entry = self.entry(self.optimised(n, coarse, progress)?)?;
         if let (Start::Split, Some(coarse)) = (self.start, coarse) {
             // The command reproduces the entry only while the coarse entry is this one: say which.
-            entry.method.push_str(&format!("{SPLIT_FROM}{}-point entry of value {}", coarse.n(), coarse.value));
+            entry.method.push_str(&format!("{SPLIT_FROM}{}{SPLIT_VALUE}{}", coarse.n(), coarse.value));
         }
         Ok(entry)
     }
@@ -551,9 +551,11 @@ fn one_line(text: &str) -> String {
     text.replace(['\n', '\r'], " ")
 }
 
-/// What a split-start entry's method says before the coarse entry's size and value
-/// ([`Entry::split_from`] reads it back).
+/// What a split-start entry's method says before the coarse entry's size ([`Budget::search`]
+/// writes it, [`Entry::split_from`] reads it back).
 const SPLIT_FROM: &str = "; the start split the ";
+/// What it says between the coarse entry's size and its value.
+const SPLIT_VALUE: &str = "-point entry of value ";
 
 /// The entry's file name inside an atlas directory: `halfplane/n016.txt`.
 pub fn file_name(measure: Measure, n: usize) -> String {

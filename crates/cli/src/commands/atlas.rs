@@ -353,10 +353,15 @@ fn build(args: &BuildArgs) -> Result<()> {
     }
     bar.finish_and_clear();
     // A better entry here changes what the split entries made from it would start from.
-    let notes = studies_atlas::stale_splits(&args.dir, Some(&args.sizes.0))
-        .map_err(|e| input(format!("{}: {e}", args.dir.display())))?;
+    note_stale_splits(&args.dir, Some(&args.sizes.0))
+}
+
+/// Notes on standard error the split entries of `dir` that their commands no longer reproduce
+/// ([`studies_atlas::stale_splits`]); `only_from` as there.
+fn note_stale_splits(dir: &std::path::Path, only_from: Option<&[usize]>) -> Result<()> {
+    let notes = studies_atlas::stale_splits(dir, only_from).map_err(|e| input(format!("{}: {e}", dir.display())))?;
     for (name, note) in notes {
-        eprintln!("note: {}: {note}", args.dir.join(name).display());
+        eprintln!("note: {}: {note}", dir.join(name).display());
     }
     Ok(())
 }
@@ -389,12 +394,7 @@ fn check(args: &CheckArgs) -> Result<()> {
         )));
     }
     print(&format!("{} atlas entries and pools checked exactly: all correct\n", checked.len()))?;
-    let notes =
-        studies_atlas::stale_splits(&args.dir, None).map_err(|e| input(format!("{}: {e}", args.dir.display())))?;
-    for (name, note) in notes {
-        eprintln!("note: {}: {note}", args.dir.join(name).display());
-    }
-    Ok(())
+    note_stale_splits(&args.dir, None)
 }
 
 pub fn best(args: &BestArgs) -> Result<()> {
