@@ -233,6 +233,16 @@ def _read_entry(path: str) -> Optional[str]:
         raise ValueError(f"{path}: cannot read: {e.strerror}") from None
 
 
+def _coarse_entry(directory: str, measure: str, m: int) -> Tuple[Optional[str], str]:
+    """The ``m``-point entry a split start splits, as the command line finds it: the directory's,
+    else the atlas built into the package. Its text (``None`` when neither has it) and its name."""
+    path = os.path.join(directory, measure, f"n{m:03d}.txt")
+    text = _read_entry(path)
+    if text is not None:
+        return text, path
+    return _jaggies.atlas_text(m, measure), f"the atlas built into the package, {measure}/n{m:03d}.txt"
+
+
 def _write_atomically(path: str, text: str) -> None:
     """Writes ``text`` to ``path`` as the command line writes its output: through symlinks, into
     a temporary file beside the target, then renamed over it, keeping the target's mode; a
@@ -304,12 +314,9 @@ def atlas_build(
     for n in sizes:
         path = os.path.join(directory, measure, f"n{int(n):03d}.txt")
         existing = _read_entry(path)
-        coarse_path = os.path.join(directory, measure, f"n{int(n) // 4:03d}.txt")
-        coarse = _read_entry(coarse_path) if start == "split" and int(n) % 4 == 0 else None
-        if coarse is None and start == "split" and int(n) % 4 == 0:
-            # As the command line: the directory's entry, else the atlas built into the package.
-            coarse = _jaggies.atlas_text(int(n) // 4, measure)
-            coarse_path = f"the atlas built into the package, {measure}/n{int(n) // 4:03d}.txt"
+        coarse, coarse_path = None, ""
+        if start == "split" and int(n) % 4 == 0:
+            coarse, coarse_path = _coarse_entry(directory, measure, int(n) // 4)
         needed = [
             _jaggies.atlas_plan(int(n), evaluations, s, measure, symmetry, path, existing, refinement, start, coarse, coarse_path)
             for s in seeds
@@ -356,7 +363,8 @@ def stale_splits(directory: str, measure: str = "halfplane", sizes: Optional[Lis
     since), as ``(path, why)``; ``sizes`` limits them to those split from entries of these sizes.
     ``jaggies atlas check`` and ``atlas build`` note the same entries."""
     notes = []
-    folder = os.path.join(directory, _method(measure))
+    measure = _method(measure)
+    folder = os.path.join(directory, measure)
     for name in sorted(os.listdir(folder)) if os.path.isdir(folder) else []:
         path = os.path.join(folder, name)
         if not name.endswith(".txt"):
@@ -370,8 +378,7 @@ def stale_splits(directory: str, measure: str = "halfplane", sizes: Optional[Lis
             continue  # not an entry: the check's to report
         if m is None or (sizes is not None and m not in sizes):
             continue
-        coarse = _read_entry(os.path.join(folder, f"n{m:03d}.txt"))
-        note = _jaggies.atlas_stale_split(text, coarse if coarse is not None else _jaggies.atlas_text(m, measure))
+        note = _jaggies.atlas_stale_split(text, _coarse_entry(directory, measure, m)[0])
         if note is not None:
             notes.append((path, note))
     return notes
